@@ -1,0 +1,81 @@
+// GroundTask: a lifted task grounded by relaxed reachability into a finite-domain (SAS+) task.
+//
+// Contract:
+// - Every variable's values are ground atoms of the lifted task, plus at most one "none of
+//   those" value (atom index -1). A fact the grounder proves static is compiled away.
+// - Operators have at most one precondition and one effect per variable, both sorted by
+//   variable, and no conditional effects: the grounder only merges atoms into a variable when
+//   every operator that deletes one of them either requires it or adds another of them.
+// - Negative preconditions and goals are expressible: an atom that occurs negated lives in a
+//   variable where "not atom" is a single value (a binary variable).
+// - Operator ids are dense and in a canonical order (by action schema, then argument tuple), so
+//   the same task grounds to the same operator list whatever the order of its input.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "flax/deadline.hpp"
+#include "flax/lifted_task.hpp"
+
+namespace flax {
+
+struct FactPair {
+  int32_t var = 0;
+  int32_t value = 0;
+  friend bool operator==(const FactPair&, const FactPair&) = default;
+  friend auto operator<=>(const FactPair&, const FactPair&) = default;
+};
+
+struct GroundVariable {
+  std::vector<int32_t> value_atoms;  // per value: index into GroundTask::atoms, or -1 ("none")
+  int domain_size() const { return static_cast<int>(value_atoms.size()); }
+};
+
+struct GroundOperator {
+  ActionId action = 0;               // the lifted schema
+  std::vector<ObjectId> args;        // its arguments, one per parameter
+  std::vector<FactPair> preconditions;  // sorted by var, one per var
+  std::vector<FactPair> effects;        // sorted by var, one per var
+  int64_t cost = 1;
+};
+
+struct GroundTask {
+  std::vector<GroundAtom> atoms;          // the reachable, non-static atoms
+  std::vector<GroundVariable> variables;
+  std::vector<GroundOperator> operators;
+  std::vector<int32_t> initial_state;     // one value per variable
+  std::vector<FactPair> goal;             // sorted by var
+  bool unit_cost = true;                  // every operator costs 1
+
+  int num_variables() const { return static_cast<int>(variables.size()); }
+  int num_operators() const { return static_cast<int>(operators.size()); }
+};
+
+struct GroundingStats {
+  int64_t reachable_atoms = 0;
+  int64_t static_atoms = 0;
+  int64_t operators = 0;
+  int64_t variables = 0;
+  int64_t mutex_groups = 0;     // variables with more than two values
+  int64_t state_bytes = 0;      // bytes per packed state
+  double seconds = 0.0;
+};
+
+enum class GroundingStatus { kOk, kUnsolvable, kTimeLimit };
+
+struct GroundingResult {
+  GroundingStatus status = GroundingStatus::kOk;
+  GroundTask task;
+  GroundingStats stats;
+  std::string reason;  // for kUnsolvable: e.g. the unreachable goal atom
+};
+
+// Grounds `task`. Unreachable goals give kUnsolvable at once.
+GroundingResult ground(const LiftedTask& task, const Deadline& deadline = Deadline());
+
+// "(action a b)" of a ground operator.
+std::string operator_name(const GroundOperator& op, const LiftedTask& task);
+
+}  // namespace flax

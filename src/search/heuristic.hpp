@@ -1,0 +1,59 @@
+// The heuristic interface every engine evaluates states through (Fast Downward's Evaluator,
+// reduced to what Flax's engines use).
+//
+// A state is seen as one value per variable of the GroundTask. StateId is the state's index in
+// the engine's state registry: stable for the lifetime of one search, dense from 0.
+// Heuristics are deterministic: the same state (and, for path-dependent ones, the same history of
+// notifications) gives the same value and the same preferred operators in the same order.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "flax/ground_task.hpp"
+
+namespace flax::search {
+
+using StateView = std::span<const int32_t>;
+using StateId = int32_t;
+
+inline constexpr int64_t kDeadEnd = std::numeric_limits<int64_t>::max();
+
+class Heuristic {
+ public:
+  virtual ~Heuristic() = default;
+  virtual std::string name() const = 0;
+
+  // h(state), or kDeadEnd when the heuristic proves no goal is reachable. When `preferred` is not
+  // null, appends the state's preferred operators (ids into GroundTask::operators), deduplicated.
+  virtual int64_t evaluate(StateView state, StateId id, std::vector<int32_t>* preferred) = 0;
+
+  // Whether kDeadEnd is a proof (safe to prune and to report "unsolvable" from).
+  virtual bool dead_ends_are_reliable() const { return true; }
+
+  // Path-dependent heuristics (landmark count) keep per-state data. The engine calls
+  // notify_initial_state once before the first evaluate, and notify_transition for every
+  // generated successor (including already registered ones) before evaluating it.
+  virtual bool path_dependent() const { return false; }
+  virtual void notify_initial_state(StateView /*state*/, StateId /*id*/) {}
+  virtual void notify_transition(StateView /*parent*/, StateId /*parent_id*/, int32_t /*op*/,
+                                 StateView /*child*/, StateId /*child_id*/) {}
+};
+
+// Factories. The task must outlive the heuristic.
+std::unique_ptr<Heuristic> make_blind(const GroundTask& task);
+std::unique_ptr<Heuristic> make_hmax(const GroundTask& task);
+std::unique_ptr<Heuristic> make_hadd(const GroundTask& task);
+std::unique_ptr<Heuristic> make_hff(const GroundTask& task);
+// Admissible LM-cut (Helmert & Domshlak 2009).
+std::unique_ptr<Heuristic> make_lmcut(const GroundTask& task);
+// LAMA's landmark count: RHW-style landmarks and orderings from the relaxed planning graph,
+// reached-landmark tracking along paths, preferred operators that achieve needed landmarks
+// (falling back to relaxed-plan operators).
+std::unique_ptr<Heuristic> make_landmark_count(const GroundTask& task);
+
+}  // namespace flax::search
