@@ -9,7 +9,11 @@
 // - Negative preconditions and goals are expressible: an atom that occurs negated lives in a
 //   variable where "not atom" is a single value (a binary variable).
 // - Operator ids are dense and in a canonical order (by action schema, then argument tuple), so
-//   the same task grounds to the same operator list whatever the order of its input.
+//   the same task grounds to the same operator list whatever the order of its input. Arguments,
+//   and atoms, are ordered by object name (digit runs compared as numbers), not by object id.
+// - Every operator changes at least one variable; one whose preconditions contradict a mutex
+//   group is dropped. Atoms that are true initially and deleted by no reachable operator are
+//   compiled away like static ones.
 #pragma once
 
 #include <cstdint>
@@ -48,6 +52,11 @@ struct GroundTask {
   std::vector<int32_t> initial_state;     // one value per variable
   std::vector<FactPair> goal;             // sorted by var
   bool unit_cost = true;                  // every operator costs 1
+  // Per atom (same index as `atoms`): the fact that represents it.
+  std::vector<FactPair> atom_facts;
+  // Proven mutex groups (at most one fact of each is true in every reachable state), each sorted;
+  // every group has at least two facts. Includes groups that did not become variables.
+  std::vector<std::vector<FactPair>> mutex_groups;
 
   int num_variables() const { return static_cast<int>(variables.size()); }
   int num_operators() const { return static_cast<int>(operators.size()); }

@@ -1,6 +1,6 @@
 // Search: engines and heuristics over a GroundTask.
 //
-// Configurations (SearchOptions::engine):
+// run_search() configurations (SearchOptions::engine):
 //   lama-first   lazy greedy best-first search, alternating h^FF and landmark count, preferred
 //                operators with boosting (the default)
 //   gbfs-ff      eager greedy best-first search with h^FF and preferred operators
@@ -19,8 +19,12 @@
 
 namespace flax {
 
-enum class SearchStatus { kSolved, kUnsolvable, kTimeLimit, kMemoryLimit, kNodeLimit };
+// kExhausted: the open list ran empty, but some state was pruned by a heuristic whose dead ends
+// are not proofs, so unsolvability is not proven (exit code 12). kNodeLimit also maps to 12.
+enum class SearchStatus { kSolved, kUnsolvable, kTimeLimit, kMemoryLimit, kNodeLimit, kExhausted };
 
+// "solved", "unsolvable", "time-limit", "memory-limit", "node-limit", "exhausted" (the
+// vocabulary of docs/stats-json.md).
 const char* to_string(SearchStatus status);
 
 struct SearchOptions {
@@ -48,9 +52,14 @@ struct SearchResult {
 };
 
 // Throws FlaxError(kUsage) for an unknown engine name.
-SearchResult search(const GroundTask& task, const SearchOptions& options);
+// Named run_search, not search: flax::search is the namespace of src/search (heuristic.hpp),
+// and C++ forbids a function and a namespace of the same name in one scope.
+SearchResult run_search(const GroundTask& task, const SearchOptions& options);
 
-// The list of engine names accepted by search().
+// Peak resident memory of this process (VmHWM), in KiB; 0 where /proc is unavailable.
+int64_t process_peak_memory_kb();
+
+// The list of engine names accepted by run_search().
 std::vector<std::string> search_engines();
 
 }  // namespace flax

@@ -1,0 +1,108 @@
+// Grounding speed: a 10x10 expert MazeNamo task of the reference suite, the largest 10x10 hard
+// task, and a synthetic 15x15 MazeNamo task generated here in the reference problems' format.
+// Parsing is outside the timed loop. Run with --benchmark_repetitions=5 for medians.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "flax/ground_task.hpp"
+#include "flax/pddl.hpp"
+
+namespace {
+
+const std::string kShared = FLAX_SHARED_DIR;
+
+// A MazeNamo problem in the reference files' layout: cells p{row*n+col}, walls on the border and
+// on 20% of the inner cells (obstacles that are not movable), heavy boxes on 10%, light boxes on
+// 15%, the robot facing up on a free cell, the goal another free cell.
+std::string synthetic_mazenamo(int n, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coin(0.0, 1.0);
+  enum Cell { kFree, kWall, kHeavy, kLight };
+  std::vector<Cell> cells(n * n, kFree);
+  std::vector<int> free_cells;
+  for (int row = 0; row < n; ++row) {
+    for (int col = 0; col < n; ++col) {
+      const int k = row * n + col;
+      if (row == 0 || col == 0 || row == n - 1 || col == n - 1) {
+        cells[k] = kWall;
+        continue;
+      }
+      const double x = coin(rng);
+      cells[k] = x < 0.20 ? kWall : x < 0.30 ? kHeavy : x < 0.45 ? kLight : kFree;
+      if (cells[k] == kFree) free_cells.push_back(k);
+    }
+  }
+  std::shuffle(free_cells.begin(), free_cells.end(), rng);
+  const int start = free_cells.at(0), goal = free_cells.at(1);
+  std::ostringstream out;
+  out << "(define (problem mazenamo_problem)\n    (:domain mazenamo)\n    (:objects\n\t\tr - robot\n";
+  for (int k = 0; k < n * n; ++k) {
+    out << "\t\tp" << k << " - pos\n";
+    if (cells[k] != kFree) out << "\t\to" << k + 1 << " - obstacle\n";
+  }
+  out << "    )\n    (:init\n\t\t(rAt r p" << start << ")\n\t\t(handempty)\n\t\t(dirIsUp r)\n";
+  for (int k = 0; k < n * n; ++k) {
+    const int row = k / n, col = k % n;
+    // Appended, not `"o" + std::to_string(..)`: g++ 12 misreports that under -Werror=restrict.
+    const std::string o = std::string("o").append(std::to_string(k + 1));
+    const std::string p = std::string("p").append(std::to_string(k));
+    if (cells[k] == kFree) {
+      out << "\t\t(posEmpty " << p << ")\n";
+    } else {
+      out << "\t\t(oAt " << o << " " << p << ")\n";
+      if (cells[k] != kWall) {
+        out << "\t\t(" << (cells[k] == kHeavy ? "isHeavy " : "isLight ") << o << ")\n";
+        out << "\t\t(isMoveable " << o << ")\n\t\t(onGround " << o << ")\n\t\t(clear " << o
+            << ")\n";
+      }
+    }
+    if (row < n - 1) out << "\t\t(upTo " << p << " p" << k + n << ")\n";
+    if (row > 0) out << "\t\t(downTo " << p << " p" << k - n << ")\n";
+    if (col < n - 1) out << "\t\t(leftTo " << p << " p" << k + 1 << ")\n";
+    if (col > 0) out << "\t\t(rightTo " << p << " p" << k - 1 << ")\n";
+  }
+  out << "    )\n    (:goal\n\t\t(rAt r p" << goal << ")\n    )\n    )\n";
+  return out.str();
+}
+
+std::shared_ptr<const flax::Domain> mazenamo_domain() {
+  static auto domain = flax::load_domain(kShared + "/reference/domains/mazenamo.pddl");
+  return domain;
+}
+
+void run(benchmark::State& state, const flax::LiftedTask& task) {
+  flax::GroundingResult result;
+  for (auto _ : state) {
+    result = flax::ground(task);
+    benchmark::DoNotOptimize(result.task.operators.data());
+  }
+  if (result.status != flax::GroundingStatus::kOk) state.SkipWithError(result.reason.c_str());
+  state.counters["operators"] = static_cast<double>(result.stats.operators);
+  state.counters["variables"] = static_cast<double>(result.stats.variables);
+  state.counters["state_bytes"] = static_cast<double>(result.stats.state_bytes);
+}
+
+void BM_Ground10x10Expert0(benchmark::State& state) {
+  const std::string path = kShared + "/reference/mazenamo/10x10_expert/mazenamo_problem_0.pddl";
+  run(state, flax::parse_problem(flax::read_file(path), path, mazenamo_domain()));
+}
+BENCHMARK(BM_Ground10x10Expert0)->Unit(benchmark::kMillisecond);
+
+void BM_Ground10x10Hard8(benchmark::State& state) {
+  const std::string path = kShared + "/reference/mazenamo/10x10_hard/mazenamo_problem_8.pddl";
+  run(state, flax::parse_problem(flax::read_file(path), path, mazenamo_domain()));
+}
+BENCHMARK(BM_Ground10x10Hard8)->Unit(benchmark::kMillisecond);
+
+void BM_Ground15x15Synthetic(benchmark::State& state) {
+  const std::string text = synthetic_mazenamo(15, static_cast<uint32_t>(state.range(0)));
+  run(state, flax::parse_problem(text, "<synthetic 15x15>", mazenamo_domain()));
+}
+BENCHMARK(BM_Ground15x15Synthetic)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

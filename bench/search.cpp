@@ -1,0 +1,109 @@
+// Search micro-benchmarks on MazeNamo: h^FF evaluations per second and lama-first expansions per
+// second. The states h^FF is evaluated on come from a fixed random walk from the initial state,
+// so the numbers cover more than the initial state and are the same on every run.
+//
+//   bench_search --benchmark_filter=HFF            h^FF, 10x10 expert task 0 (and a 15x15 task
+//                                                  when FLAX_BENCH_15X15 names one)
+//   bench_search --benchmark_filter=LamaFirst      lama-first, first 2000 expansions
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "flax/ground_task.hpp"
+#include "flax/pddl.hpp"
+#include "flax/search.hpp"
+#include "search/heuristic.hpp"
+
+namespace {
+
+const std::string kMazeDomain = std::string(FLAX_SHARED_DIR) + "/reference/domains/mazenamo.pddl";
+const std::string kExpert0 =
+    std::string(FLAX_SHARED_DIR) + "/reference/mazenamo/10x10_expert/mazenamo_problem_0.pddl";
+
+struct Grounded {
+  flax::LiftedTask lifted;
+  flax::GroundTask task;
+};
+
+const Grounded& grounded(const std::string& problem) {
+  static std::map<std::string, std::unique_ptr<Grounded>> cache;
+  auto& slot = cache[problem];
+  if (!slot) {
+    slot = std::make_unique<Grounded>();
+    slot->lifted = flax::load_task(kMazeDomain, problem);
+    slot->task = flax::ground(slot->lifted).task;
+  }
+  return *slot;
+}
+
+std::vector<std::vector<int32_t>> random_walk_states(const flax::GroundTask& task, int count) {
+  std::mt19937 rng(12345);
+  std::vector<std::vector<int32_t>> states;
+  std::vector<int32_t> state = task.initial_state;
+  for (int i = 0; i < count; ++i) {
+    states.push_back(state);
+    std::vector<int> applicable;
+    for (int op = 0; op < task.num_operators(); ++op) {
+      bool ok = true;
+      for (const auto& pre : task.operators[op].preconditions) ok = ok && state[pre.var] == pre.value;
+      if (ok) applicable.push_back(op);
+    }
+    if (applicable.empty()) break;
+    for (const auto& eff : task.operators[applicable[rng() % applicable.size()]].effects) {
+      state[eff.var] = eff.value;
+    }
+  }
+  return states;
+}
+
+void run_hff(benchmark::State& bench, const std::string& problem) {
+  const Grounded& g = grounded(problem);
+  auto hff = flax::search::make_hff(g.task);
+  const auto states = random_walk_states(g.task, 64);
+  std::vector<int32_t> preferred;
+  size_t i = 0;
+  for (auto _ : bench) {
+    preferred.clear();
+    benchmark::DoNotOptimize(hff->evaluate(states[i], 0, &preferred));
+    i = (i + 1) % states.size();
+  }
+  bench.counters["evals/s"] = benchmark::Counter(static_cast<double>(bench.iterations()),
+                                                 benchmark::Counter::kIsRate);
+  bench.counters["operators"] = static_cast<double>(g.task.num_operators());
+}
+
+void BM_HFF_10x10Expert0(benchmark::State& bench) { run_hff(bench, kExpert0); }
+BENCHMARK(BM_HFF_10x10Expert0)->Unit(benchmark::kMicrosecond);
+
+void BM_HFF_15x15(benchmark::State& bench) {
+  const char* path = std::getenv("FLAX_BENCH_15X15");
+  if (!path) {
+    bench.SkipWithError("set FLAX_BENCH_15X15 to a 15x15 MazeNamo problem file");
+    return;
+  }
+  run_hff(bench, path);
+}
+BENCHMARK(BM_HFF_15x15)->Unit(benchmark::kMicrosecond);
+
+void BM_LamaFirst_10x10Expert0(benchmark::State& bench) {
+  const Grounded& g = grounded(kExpert0);
+  int64_t expansions = 0;
+  for (auto _ : bench) {
+    flax::SearchOptions options;
+    options.engine = "lama-first";
+    options.node_limit = 2000;
+    flax::SearchResult result = flax::run_search(g.task, options);
+    expansions += result.stats.expansions;
+  }
+  bench.counters["expansions/s"] =
+      benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LamaFirst_10x10Expert0)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,281 @@
+// The benchmark harness: suites of tasks, one child process per run, results as JSON Lines, and
+// the paper's table (success rate and weighted planning time per suite and method).
+//
+// Contract:
+// - A run is one (suite, task, method, seed); that tuple is its key. Every run executes in its
+//   own child process (its own process group) under a hard wall-clock cap (budget + grace,
+//   SIGKILL on overrun) and an address-space cap, so a crash or a runaway costs one row.
+// - The child writes the stats JSON of docs/stats-json (the contract of `flax plan
+//   --stats-json`). A missing or garbled stats file is a failed row that says why.
+// - The harness re-validates every plan a child returns on the full task; a plan that does not
+//   validate is a failed row with status "invalid-plan", never a success.
+// - Rows are appended to the results file as they finish, one JSON object per line, each written
+//   with a single write(2): an interrupted benchmark loses at most the row being written, and a
+//   truncated last line is dropped on resume.
+// - Metrics: SR = solved / runs; WPT = mean over runs of the time, a failed run counting as the
+//   full budget. WPT% = mean over runs of time / budget. Seeds are aggregated by mean and sample
+//   standard deviation over the per-seed values.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace flax::bench {
+
+// ---------------------------------------------------------------------------------------------
+// Suites and the list of runs.
+
+// "a2" < "a10": digit runs compare by value, everything else byte-wise.
+bool natural_less(std::string_view a, std::string_view b);
+
+// The paper's budgets by maze size found in a suite folder's name: 10x10 -> 5 s, 12x12 -> 20 s,
+// 15x15 -> 40 s. nullopt when the name carries none of them.
+std::optional<double> budget_from_name(std::string_view name);
+
+struct Suite {
+  std::string name;                // the folder's base name, e.g. "10x10_easy"
+  std::string dir;                 // as given
+  std::string domain_path;         // --domain or DIR/domain.pddl
+  std::vector<std::string> tasks;  // problem file names in natural order
+  double budget = 0;               // seconds
+};
+
+// Lists the tasks of `dir`: every .pddl file except the domain, in natural order, the first
+// `first` of them when first > 0. The domain is `domain_path` when non-empty, else
+// DIR/domain.pddl. Throws FlaxError (kBadInput) when the folder, the domain or every task is
+// missing.
+Suite discover_suite(const std::string& dir, const std::string& domain_path, int first);
+
+struct RunSpec {
+  std::string suite;
+  std::string task;          // problem file name, the key within the suite
+  std::string domain_path;
+  std::string problem_path;
+  std::string method;
+  int seed = 0;
+  double budget = 0;         // seconds
+  std::string model;         // "" = the planner's default
+  std::string key() const;   // suite \t task \t method \t seed
+};
+
+// Rows in a stable order: suite, task, method, seed (the loops nest in that order).
+// `models[seed]` is the model of that seed ("" for none); seeds are 0 .. models.size()-1.
+std::vector<RunSpec> plan_runs(const std::vector<Suite>& suites,
+                               const std::vector<std::string>& methods,
+                               const std::vector<std::string>& models);
+
+// Shard `index` of `count` (0-based): the runs whose position in `runs` is index mod count.
+// Shards partition the runs exactly. Throws FlaxError (kUsage) unless 0 <= index < count.
+std::vector<RunSpec> shard(const std::vector<RunSpec>& runs, int index, int count);
+
+// Parses "i/N" into {i, N}; throws FlaxError (kUsage) on anything else.
+std::pair<int, int> parse_shard(std::string_view text);
+
+// ---------------------------------------------------------------------------------------------
+// Result rows and the JSON Lines file.
+
+struct StepRecord {
+  std::string step;         // "ploi", "relax", "complement", "full", "fallback"
+  int64_t objects = 0;
+  std::optional<double> threshold;
+  double seconds = 0;
+  std::string status;
+};
+
+struct Row {
+  std::string suite, task, method;
+  int seed = 0;
+  double budget = 0;
+  std::string status;  // the stats vocabulary, or "crash", "timeout", "invalid-plan",
+                       // "bad-stats", "spawn-failed", "over-budget"
+  bool solved = false;
+  double time_s = 0;                    // child wall time, measured by the harness
+  std::optional<double> planner_time_s; // total_seconds from the stats
+  int64_t plan_length = 0;
+  int64_t plan_cost = 0;
+  std::optional<int64_t> objects_total;
+  std::vector<StepRecord> steps;
+  int64_t peak_memory_kb = 0;  // the child's maximum resident set (wait4), else the stats'
+  int exit_code = -1;          // -1 when the child did not exit normally
+  int signal = 0;              // the signal that ended the child, 0 if none
+  std::string error;           // why the run failed, "" when solved
+  double harness_overhead_s = 0;  // harness time around the run minus the child's own time
+  double cpu_s = 0;               // user + system time of the child
+  std::string model;
+  std::string key() const;
+};
+
+std::string row_to_json(const Row& row);  // one line, no newline
+// Throws FlaxError (kBadInput) naming `where` when the text is not a row.
+Row row_from_json(std::string_view line, const std::string& where);
+
+struct ResultsFile {
+  std::vector<Row> rows;
+  std::vector<std::string> warnings;  // "file:line: why" for every skipped line
+  int64_t good_bytes = 0;             // length of the prefix made of complete lines
+  bool truncated_tail = false;        // the file ends in a partial line
+};
+
+// Reads a results file; a missing file is an empty result. Lines that are not rows are skipped
+// with a warning; a final line without newline is an interrupted write (truncated_tail).
+ResultsFile read_results(const std::string& path);
+
+// Appends rows, one write(2) each. Opening cuts a truncated tail so the next row starts a line.
+class ResultsWriter {
+ public:
+  explicit ResultsWriter(const std::string& path);  // throws FlaxError when it cannot open
+  ~ResultsWriter();
+  ResultsWriter(const ResultsWriter&) = delete;
+  ResultsWriter& operator=(const ResultsWriter&) = delete;
+  void append(const Row& row);  // thread-safe
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  std::mutex mutex_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Running a child.
+
+struct ChildLimits {
+  double wall_seconds = 0;    // <= 0: none
+  int64_t memory_mb = 0;      // RLIMIT_AS; <= 0: none
+};
+
+struct ChildOutcome {
+  enum class End { kExited, kSignaled, kTimedOut, kSpawnFailed, kInterrupted };
+  End end = End::kSpawnFailed;
+  int exit_code = -1;
+  int signal = 0;
+  double wall_seconds = 0;
+  double cpu_seconds = 0;
+  int64_t max_rss_kb = 0;
+  std::string error;  // why it could not start
+};
+
+// Runs argv[0] (searched in PATH) with stdout to /dev/null and stderr to `stderr_path` (or
+// /dev/null when empty), in its own process group, under `limits`. The whole group is killed
+// when the wall cap passes or `*interrupt` becomes true.
+ChildOutcome run_child(const std::vector<std::string>& argv, const ChildLimits& limits,
+                       const std::string& stderr_path,
+                       const std::atomic<bool>* interrupt = nullptr);
+
+// ---------------------------------------------------------------------------------------------
+// One run and a whole benchmark.
+
+// Checks a plan file against the task; returns "" when valid (and sets length and cost), else
+// why not. The default loads the task with flax::load_task and validates with flax::validate.
+using PlanChecker = std::function<std::string(const RunSpec& run, const std::string& plan_path,
+                                              int64_t* length, int64_t* cost)>;
+PlanChecker default_plan_checker();
+
+struct RunnerConfig {
+  // argv of a run; placeholders {domain} {problem} {method} {budget} {seed} {model} {stats}
+  // {plan} are replaced in every word. An argument "{model-option}" becomes "--model MODEL" (two
+  // words) when the run has a model and the method is not "pure", and disappears otherwise.
+  std::vector<std::string> command;
+  double grace_seconds = 3;  // the wall cap is budget + grace
+  int64_t memory_mb = 4096;
+  std::string scratch_dir;   // where the per-run files go; "" = $TMPDIR or /tmp
+  PlanChecker checker;       // empty = default_plan_checker()
+  std::string keep_plans_dir;  // when non-empty, valid plans are copied to DIR/suite/method/...
+};
+
+// The command `flax plan` runs for a benchmark: the contract of the stats JSON.
+std::vector<std::string> flax_plan_command(const std::string& flax_binary);
+
+// Runs one row. Never throws for the run's own failures: they become the row's status.
+Row execute_run(const RunSpec& run, const RunnerConfig& config,
+                const std::atomic<bool>* interrupt = nullptr);
+
+struct BenchOptions {
+  int jobs = 1;
+  std::string out_path;
+  bool progress = true;  // the progress bar on stderr
+};
+
+struct BenchSummary {
+  int64_t planned = 0;   // rows of this shard
+  int64_t skipped = 0;   // already in the results file
+  int64_t executed = 0;
+  int64_t solved = 0;
+  int64_t invalid_plans = 0;
+  bool interrupted = false;
+  std::vector<double> overheads;  // harness overhead of each executed row
+};
+
+// Resumes `out_path`: runs whose key is already there are skipped; the others run `jobs` at a
+// time, each row appended as it finishes. Stops early (killing running children, writing none
+// of their rows) once `*interrupt` is true.
+BenchSummary run_benchmark(const std::vector<RunSpec>& runs, const RunnerConfig& config,
+                           const BenchOptions& options,
+                           const std::atomic<bool>* interrupt = nullptr);
+
+// ---------------------------------------------------------------------------------------------
+// Metrics and reports.
+
+enum class TimeSource { kWall, kPlanner };
+
+struct Stat {
+  double mean = 0;
+  double std = 0;  // sample standard deviation over seeds; 0 with one seed
+  int seeds = 0;
+};
+
+struct Cell {  // one suite and method
+  Stat sr;       // fraction in [0, 1]
+  Stat wpt_s;    // seconds
+  Stat wpt_pct;  // percent of the budget
+  int64_t runs = 0;
+  int64_t solved = 0;
+  std::map<std::string, int64_t> statuses;
+};
+
+struct Gain {  // Flax against PLOI, relative, in percent
+  double sr_gain_pct = 0;        // (SR_flax - SR_ploi) / SR_ploi
+  double wpt_reduction_pct = 0;  // (WPT_ploi - WPT_flax) / WPT_ploi, on WPT%
+  bool sr_defined = false;       // false when SR_ploi is 0
+  bool wpt_defined = false;
+};
+
+struct SuiteTable {
+  std::string suite;
+  double budget = 0;  // the budget of the suite's rows (the largest, if they differ)
+  int64_t tasks = 0;
+  std::map<std::string, Cell> cells;  // by method
+  std::optional<Gain> gain;
+};
+
+struct Report {
+  std::vector<std::string> methods;  // pure, ploi, ploi+comp, ploi+relax, flax, then others
+  std::vector<SuiteTable> suites;    // natural order of suite names
+  std::map<std::string, Cell> average;  // SR and WPT% averaged over suites (per seed first)
+  std::optional<Gain> average_gain;
+  int64_t rows = 0;
+  int64_t duplicates = 0;  // rows whose key appeared before (the last one wins)
+  std::vector<std::string> invalid_plans;  // "suite/task method seed S: why"
+  std::optional<double> overhead_median_s;
+  std::vector<std::string> warnings;
+  // Per suite and method, the times of the solved runs and the run count (for the chart).
+  std::map<std::string, std::map<std::string, std::pair<std::vector<double>, int64_t>>> solve_times;
+};
+
+Report make_report(const std::vector<Row>& rows, TimeSource time_source = TimeSource::kWall);
+
+std::string render_markdown(const Report& report);
+std::string render_csv(const Report& report);
+std::string render_json(const Report& report);
+// The paper's Figure 1: per suite, the fraction solved by time t for each method.
+std::string render_svg(const Report& report, bool log_time = false);
+
+double median(std::vector<double> values);
+
+}  // namespace flax::bench

@@ -1,0 +1,122 @@
+// Methods: the planners a user picks. Each is a short policy over restrict / relax / complement /
+// ground-and-search under one Deadline, and none reaches into search internals.
+//
+//   pure        the full task
+//   ploi        importance-guided pruning (PLOI): goal objects plus the objects the GNN scores
+//               above a threshold (0.81, times 0.9 until some new object passes), the whole budget
+//   ploi+comp   ploi until B/2, then the complementary rules on its last set for the rest
+//   ploi+relax  ploi until B/6, the rule-relaxed full task until B/2 (its rough plan's objects
+//               are added), the rest of the budget on that set
+//   flax        step 1 (ploi) until B/6, step 2 (rough plan of the relaxed task) until B/2, step 3
+//               (complementary rules on step 2's set) for the rest
+//
+// Contract:
+// - A plan in MethodResult is valid on the full task: every candidate plan is translated to the
+//   full task and validated there; one that is not is never returned.
+// - All step boundaries are measured from the start of the call, as in the reference.
+// - With `fallback` (the default) a method that would give up while budget remains (the final task
+//   proves unsolvable, its plan is invalid on the full task, no rough plan exists) plans on the
+//   full task with what is left; `fallback = false` is the paper-faithful behaviour.
+// - Deterministic: the same task, model, rules and options give the same plan.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flax/deadline.hpp"
+#include "flax/ground_task.hpp"
+#include "flax/learn.hpp"
+#include "flax/plan.hpp"
+#include "flax/rules.hpp"
+#include "flax/search.hpp"
+
+namespace flax {
+
+enum class Method { kPure, kPloi, kPloiComp, kPloiRelax, kFlax };
+
+const char* to_string(Method method);
+// Throws FlaxError(kUsage) for an unknown name.
+Method parse_method(const std::string& name);
+std::vector<std::string> method_names();
+
+struct MethodOptions {
+  Method method = Method::kFlax;
+  std::string engine = "lama-first";   // the symbolic planner used for every attempt
+  double time_limit = 0.0;             // budget B in seconds; <= 0: no limit
+  int64_t memory_limit_mb = 0;         // 0: none
+  int64_t node_limit = 0;              // per attempt; 0: none
+  bool fallback = true;
+  double initial_threshold = 0.81;     // PLOI's first threshold
+  double threshold_decay = 0.9;
+  // Step boundaries as fractions of B (the reference's B/6 and B/2).
+  double step1_fraction = 1.0 / 6.0;
+  double step2_fraction = 0.5;
+  // Required by every method but pure.
+  const ImportanceModel* model = nullptr;
+  // Required by ploi+relax and flax.
+  const RelaxationRules* relaxation_rules = nullptr;
+  // Required by ploi+comp and flax.
+  const ComplementaryRules* complementary_rules = nullptr;
+};
+
+// Why an object entered the set of an attempt.
+struct AddedObject {
+  std::string name;
+  std::string reason;  // "goal", "score 0.93", "rough plan", "rule oat"
+};
+
+// One planning attempt (one ground-and-search), in the order they ran.
+struct StepReport {
+  std::string step;           // "ploi", "relax", "complement", "full", "fallback"
+  int objects = 0;            // objects of the task searched
+  std::optional<double> threshold;  // ploi attempts
+  double seconds = 0.0;       // wall time of the attempt: restrict, ground, search, validate
+  double ground_seconds = 0.0;
+  SearchStatus status = SearchStatus::kTimeLimit;
+  bool plan_valid_on_full = false;  // solved attempts: did the plan hold on the full task
+  std::vector<AddedObject> added;   // objects new in this attempt's set, with why
+  GroundingStats grounding;
+  SearchStats search;
+};
+
+struct MethodResult {
+  SearchStatus status = SearchStatus::kTimeLimit;
+  std::optional<Plan> plan;   // on the full task, validated
+  int64_t plan_cost = 0;
+  double seconds = 0.0;
+  int objects_total = 0;
+  std::vector<StepReport> steps;
+  // The object sets behind the final attempt, for drawing (ids of the full task).
+  std::vector<ObjectId> final_objects;
+};
+
+MethodResult run_method(const LiftedTask& task, const MethodOptions& options);
+
+// Plans on `subtask` (a restriction or relaxation of `full`) under `deadline` and, when solved,
+// translates the plan to `full` and validates it there. The shared building block of every
+// method; exposed for tests and tools.
+struct AttemptResult {
+  SearchStatus status = SearchStatus::kTimeLimit;
+  std::optional<Plan> plan_on_subtask;
+  std::optional<Plan> plan_on_full;  // set only when valid on `full`
+  GroundingStats grounding;
+  SearchStats search;
+  double seconds = 0.0;
+};
+// `search` gives the engine and the memory and node limits; its deadline is replaced by `deadline`.
+AttemptResult plan_attempt(const LiftedTask& subtask, const LiftedTask* full,
+                           const SearchOptions& search, const Deadline& deadline);
+
+// Where Flax's shipped data lives: $FLAX_DATA_DIR, else the source tree's data/ (compiled in),
+// else <executable>/../share/flax/data. Returns the full path of `relative` if it exists there.
+std::optional<std::string> find_data_file(const std::string& relative);
+
+// The shipped defaults for a domain name ("mazenamo" -> data/models/mazenamo.json, and
+// data/rules/mazenamo_relaxation_rules_1.json, data/rules/mazenamo_complementary_rules.json).
+std::optional<std::string> default_model_path(const std::string& domain_name);
+std::optional<std::string> default_relaxation_rules_path(const std::string& domain_name);
+std::optional<std::string> default_complementary_rules_path(const std::string& domain_name);
+
+}  // namespace flax

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Sets Flax up on a fresh Debian 12 machine: installs the Debian packages it builds with, builds
+# the Release binary into build/release/flax, and runs it on the bundled example.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build/release -j "$(nproc)" --target flax
+echo
+echo "== flax plan on the bundled example (data/examples/maze_10x10.pddl)"
+build/release/flax plan data/domains/mazenamo.pddl data/examples/maze_10x10.pddl \
+  --plan-file build/example.plan
+echo
+echo "== flax validate: the plan against the full task"
+build/release/flax validate data/domains/mazenamo.pddl data/examples/maze_10x10.pddl build/example.plan

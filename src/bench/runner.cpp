@@ -1,0 +1,419 @@
+// One run (child process, stats, re-validation) and a whole benchmark (workers, resume, rows).
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <unordered_set>
+
+#include "bench/progress.hpp"
+#include "flax/bench.hpp"
+#include "flax/errors.hpp"
+#include "flax/pddl.hpp"
+#include "flax/plan.hpp"
+
+namespace flax::bench {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// The planner's deadline may overshoot by a few milliseconds (DESIGN.md); more than this and
+// a plan does not count as found within the budget.
+constexpr double kBudgetTolerance = 0.05;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+const std::set<std::string>& stats_statuses() {
+  static const std::set<std::string> statuses = {"solved",       "unsolvable", "exhausted",
+                                                 "time-limit",   "memory-limit", "node-limit",
+                                                 "error"};
+  return statuses;
+}
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
+// The last `limit` bytes of a file, on one line: enough to say why a child failed.
+std::string file_tail(const std::string& path, size_t limit = 400) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  if (text.size() > limit) text = "..." + text.substr(text.size() - limit);
+  for (char& c : text) {
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  }
+  return text;
+}
+
+std::string with_stderr(const std::string& message, const std::string& stderr_path) {
+  std::string tail = file_tail(stderr_path);
+  return tail.empty() ? message : message + "; stderr: " + tail;
+}
+
+std::string signal_name(int signal) {
+  const char* name = sigabbrev_np(signal);
+  return name != nullptr ? std::string("SIG") + name : "signal " + std::to_string(signal);
+}
+
+std::string substitute(std::string word, const RunSpec& run, const std::string& stats_path,
+                       const std::string& plan_path) {
+  const std::pair<const char*, std::string> replacements[] = {
+      {"{domain}", run.domain_path}, {"{problem}", run.problem_path},
+      {"{method}", run.method},      {"{budget}", format_number(run.budget)},
+      {"{seed}", std::to_string(run.seed)}, {"{model}", run.model},
+      {"{stats}", stats_path},       {"{plan}", plan_path}};
+  for (const auto& [pattern, value] : replacements) {
+    size_t at = 0;
+    while ((at = word.find(pattern, at)) != std::string::npos) {
+      word.replace(at, std::strlen(pattern), value);
+      at += value.size();
+    }
+  }
+  return word;
+}
+
+std::vector<std::string> command_for(const RunSpec& run, const RunnerConfig& config,
+                                     const std::string& stats_path, const std::string& plan_path) {
+  std::vector<std::string> argv;
+  for (const std::string& word : config.command) {
+    if (word == "{model-option}") {
+      if (!run.model.empty() && run.method != "pure") {
+        argv.push_back("--model");
+        argv.push_back(run.model);
+      }
+      continue;
+    }
+    argv.push_back(substitute(word, run, stats_path, plan_path));
+  }
+  return argv;
+}
+
+std::string scratch_root(const RunnerConfig& config) {
+  if (!config.scratch_dir.empty()) return config.scratch_dir;
+  const char* tmp = std::getenv("TMPDIR");
+  return tmp != nullptr && tmp[0] != '\0' ? tmp : "/tmp";
+}
+
+std::atomic<uint64_t> run_counter{0};
+
+// Fills the row from the stats file; returns "" or why the file is not usable.
+std::string read_stats(const std::string& stats_path, Row* row, bool* plan_valid) {
+  std::error_code ec;
+  if (!fs::exists(stats_path, ec)) return "no stats file written";
+  std::ifstream in(stats_path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  json stats;
+  try {
+    stats = json::parse(buffer.str());
+  } catch (const json::parse_error& e) {
+    return std::string("stats file is not JSON: ") + e.what();
+  }
+  if (!stats.is_object()) return "stats file is not a JSON object";
+  auto status = stats.find("status");
+  if (status == stats.end() || !status->is_string()) return "stats file has no \"status\" string";
+  if (stats_statuses().count(status->get<std::string>()) == 0) {
+    return "stats file has an unknown status \"" + status->get<std::string>() + "\"";
+  }
+  row->status = status->get<std::string>();
+  auto number = [&](const char* name) -> std::optional<double> {
+    auto it = stats.find(name);
+    if (it == stats.end() || !it->is_number()) return std::nullopt;
+    return it->get<double>();
+  };
+  row->planner_time_s = number("total_seconds");
+  if (auto objects = number("objects_total")) row->objects_total = static_cast<int64_t>(*objects);
+  if (auto length = number("plan_length")) row->plan_length = static_cast<int64_t>(*length);
+  if (auto cost = number("plan_cost")) row->plan_cost = static_cast<int64_t>(*cost);
+  if (row->peak_memory_kb == 0) {
+    if (auto peak = number("peak_memory_kb")) row->peak_memory_kb = static_cast<int64_t>(*peak);
+  }
+  auto valid = stats.find("plan_valid");
+  *plan_valid = valid != stats.end() && valid->is_boolean() && valid->get<bool>();
+  if (auto steps = stats.find("steps"); steps != stats.end() && steps->is_array()) {
+    for (const json& entry : *steps) {
+      if (!entry.is_object()) continue;
+      StepRecord step;
+      if (auto it = entry.find("step"); it != entry.end() && it->is_string()) step.step = *it;
+      if (auto it = entry.find("objects"); it != entry.end() && it->is_number()) {
+        step.objects = it->get<int64_t>();
+      }
+      if (auto it = entry.find("threshold"); it != entry.end() && it->is_number()) {
+        step.threshold = it->get<double>();
+      }
+      if (auto it = entry.find("seconds"); it != entry.end() && it->is_number()) {
+        step.seconds = it->get<double>();
+      }
+      if (auto it = entry.find("status"); it != entry.end() && it->is_string()) {
+        step.status = *it;
+      }
+      row->steps.push_back(std::move(step));
+    }
+  }
+  if (auto error = stats.find("error"); error != stats.end() && error->is_string()) {
+    row->error = *error;
+  }
+  return "";
+}
+
+// Statuses a planner's exit code implies, for a child that exited without stats.
+std::string status_from_exit_code(int code) {
+  switch (code) {
+    case static_cast<int>(ExitCode::kUnsolvable): return "unsolvable";
+    case static_cast<int>(ExitCode::kSearchExhausted): return "exhausted";
+    case static_cast<int>(ExitCode::kOutOfMemory): return "memory-limit";
+    case static_cast<int>(ExitCode::kOutOfTime): return "time-limit";
+    default: return "bad-stats";
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> flax_plan_command(const std::string& flax_binary) {
+  return {flax_binary, "plan",         "{domain}", "{problem}", "--method",
+          "{method}",  "--time-limit", "{budget}", "{model-option}", "--stats-json",
+          "{stats}",   "--plan-file",  "{plan}",   "--quiet"};
+}
+
+PlanChecker default_plan_checker() {
+  // Parsing the domain once per suite keeps validation cheap; tasks are parsed per row.
+  struct Cache {
+    std::mutex mutex;
+    std::map<std::string, std::shared_ptr<const Domain>> domains;
+  };
+  auto cache = std::make_shared<Cache>();
+  return [cache](const RunSpec& run, const std::string& plan_path, int64_t* length,
+                 int64_t* cost) -> std::string {
+    std::shared_ptr<const Domain> domain;
+    try {
+      std::lock_guard<std::mutex> lock(cache->mutex);
+      auto& slot = cache->domains[run.domain_path];
+      if (!slot) slot = load_domain(run.domain_path);
+      domain = slot;
+    } catch (const FlaxError& e) {
+      return std::string("the harness cannot read the domain: ") + e.what();
+    }
+    LiftedTask task;
+    try {
+      task = parse_problem(read_file(run.problem_path), run.problem_path, domain);
+    } catch (const FlaxError& e) {
+      return std::string("the harness cannot read the task: ") + e.what();
+    }
+    Plan plan;
+    try {
+      plan = load_plan(plan_path, task);
+    } catch (const FlaxError& e) {
+      return std::string("the plan file does not parse: ") + e.what();
+    }
+    ValidationResult result = validate(task, plan);
+    if (!result.valid) return "the plan does not validate: " + result.message;
+    *length = static_cast<int64_t>(plan.steps.size());
+    *cost = result.cost;
+    return "";
+  };
+}
+
+Row execute_run(const RunSpec& run, const RunnerConfig& config,
+                const std::atomic<bool>* interrupt) {
+  const auto harness_start = Clock::now();
+  Row row;
+  row.suite = run.suite;
+  row.task = run.task;
+  row.method = run.method;
+  row.seed = run.seed;
+  row.budget = run.budget;
+  row.model = run.model;
+
+  const std::string prefix = (fs::path(scratch_root(config)) /
+                              ("flax-run-" + std::to_string(getpid()) + "-" +
+                               std::to_string(run_counter.fetch_add(1))))
+                                 .string();
+  const std::string stats_path = prefix + ".stats.json";
+  const std::string plan_path = prefix + ".plan";
+  const std::string stderr_path = prefix + ".stderr";
+  std::error_code ec;
+  for (const auto& path : {stats_path, plan_path, stderr_path}) fs::remove(path, ec);
+
+  ChildLimits limits;
+  limits.wall_seconds = run.budget + config.grace_seconds;
+  limits.memory_mb = config.memory_mb;
+  ChildOutcome outcome =
+      run_child(command_for(run, config, stats_path, plan_path), limits, stderr_path, interrupt);
+  row.time_s = outcome.wall_seconds;
+  row.cpu_s = outcome.cpu_seconds;
+  row.peak_memory_kb = outcome.max_rss_kb;
+  row.exit_code = outcome.exit_code;
+  row.signal = outcome.signal;
+
+  switch (outcome.end) {
+    case ChildOutcome::End::kSpawnFailed:
+      row.status = "spawn-failed";
+      row.error = outcome.error;
+      break;
+    case ChildOutcome::End::kInterrupted:
+      row.status = "interrupted";
+      row.error = "the benchmark was interrupted";
+      break;
+    case ChildOutcome::End::kTimedOut:
+      row.status = "timeout";
+      row.error = with_stderr("killed after " + format_number(limits.wall_seconds) +
+                                  " s (budget + grace)",
+                              stderr_path);
+      break;
+    case ChildOutcome::End::kSignaled:
+      row.status = "crash";
+      row.error = with_stderr("killed by " + signal_name(outcome.signal), stderr_path);
+      break;
+    case ChildOutcome::End::kExited: {
+      bool plan_valid = false;
+      std::string stats_problem = read_stats(stats_path, &row, &plan_valid);
+      if (!stats_problem.empty()) {
+        row.status = status_from_exit_code(outcome.exit_code);
+        row.error = with_stderr(stats_problem + " (exit code " +
+                                    std::to_string(outcome.exit_code) + ")",
+                                stderr_path);
+        break;
+      }
+      if (row.status != "solved") {
+        if (row.error.empty()) row.error = with_stderr("planner status " + row.status, stderr_path);
+        break;
+      }
+      if (!fs::exists(plan_path, ec)) {
+        row.status = "invalid-plan";
+        row.error = "the planner reported a plan but wrote no plan file";
+        break;
+      }
+      int64_t length = 0, cost = 0;
+      PlanChecker checker = config.checker ? config.checker : default_plan_checker();
+      std::string problem = checker(run, plan_path, &length, &cost);
+      if (!problem.empty()) {
+        row.status = "invalid-plan";
+        row.error = problem + (plan_valid ? " (the planner claimed it valid)" : "");
+        break;
+      }
+      row.plan_length = length;
+      row.plan_cost = cost;
+      double planner_time = row.planner_time_s.value_or(row.time_s);
+      if (planner_time > run.budget + kBudgetTolerance) {
+        row.status = "over-budget";
+        row.error = "solved after " + format_number(planner_time) + " s, budget " +
+                    format_number(run.budget) + " s";
+        break;
+      }
+      row.solved = true;
+      row.error.clear();
+      if (!config.keep_plans_dir.empty()) {
+        fs::path target = fs::path(config.keep_plans_dir) / run.suite / run.method /
+                          ("seed" + std::to_string(run.seed)) /
+                          (fs::path(run.task).stem().string() + ".plan");
+        fs::create_directories(target.parent_path(), ec);
+        fs::copy_file(plan_path, target, fs::copy_options::overwrite_existing, ec);
+      }
+      break;
+    }
+  }
+  for (const auto& path : {stats_path, plan_path, stderr_path}) fs::remove(path, ec);
+  double child_time = row.planner_time_s.value_or(row.time_s);
+  row.harness_overhead_s = std::max(0.0, seconds_since(harness_start) - child_time);
+  return row;
+}
+
+BenchSummary run_benchmark(const std::vector<RunSpec>& runs, const RunnerConfig& config,
+                           const BenchOptions& options, const std::atomic<bool>* interrupt) {
+  BenchSummary summary;
+  summary.planned = static_cast<int64_t>(runs.size());
+  ResultsFile existing = read_results(options.out_path);
+  for (const std::string& warning : existing.warnings) {
+    std::cerr << "flax bench: " << warning << "\n";
+  }
+  std::unordered_set<std::string> done;
+  for (const Row& row : existing.rows) done.insert(row.key());
+  std::vector<const RunSpec*> todo;
+  for (const RunSpec& run : runs) {
+    if (done.count(run.key()) != 0) {
+      ++summary.skipped;
+    } else {
+      todo.push_back(&run);
+    }
+  }
+  ResultsWriter writer(options.out_path);
+
+  RunnerConfig shared_config = config;
+  if (!shared_config.checker) shared_config.checker = default_plan_checker();
+  Progress progress(static_cast<int64_t>(todo.size()), summary.skipped, options.progress);
+
+  std::atomic<bool> stop{false};
+  std::atomic<size_t> next{0};
+  std::mutex mutex;  // guards summary and the first error
+  std::exception_ptr first_error;
+  auto worker = [&] {
+    while (!stop.load()) {
+      size_t index = next.fetch_add(1);
+      if (index >= todo.size()) return;
+      try {
+        Row row = execute_run(*todo[index], shared_config, &stop);
+        if (row.status == "interrupted") return;
+        writer.append(row);
+        std::lock_guard<std::mutex> lock(mutex);
+        ++summary.executed;
+        if (row.solved) ++summary.solved;
+        summary.overheads.push_back(row.harness_overhead_s);
+        if (row.status == "invalid-plan") {
+          ++summary.invalid_plans;
+          progress.message("flax bench: WARNING: INVALID PLAN: " + row.suite + "/" + row.task +
+                           " method " + row.method + " seed " + std::to_string(row.seed) + ": " +
+                           row.error);
+        }
+        progress.finished(row.solved);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!first_error) first_error = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  int jobs = std::max(1, options.jobs);
+  std::vector<std::thread> workers;
+  for (int i = 0; i < jobs && i < static_cast<int>(todo.size()); ++i) workers.emplace_back(worker);
+  // Children poll `stop`; this forwards the caller's interrupt to it.
+  std::atomic<bool> workers_done{false};
+  std::thread watcher([&] {
+    while (!workers_done.load()) {
+      if (interrupt != nullptr && interrupt->load()) stop = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  for (std::thread& thread : workers) thread.join();
+  workers_done = true;
+  watcher.join();
+  progress.done();
+  if (first_error) std::rethrow_exception(first_error);
+  summary.interrupted = interrupt != nullptr && interrupt->load() &&
+                        summary.executed + summary.skipped < summary.planned;
+  return summary;
+}
+
+}  // namespace flax::bench

@@ -1,0 +1,148 @@
+// Suites, the list of runs and sharding.
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <filesystem>
+#include <regex>
+
+#include "flax/bench.hpp"
+#include "flax/errors.hpp"
+
+namespace flax::bench {
+
+namespace fs = std::filesystem;
+
+bool natural_less(std::string_view a, std::string_view b) {
+  size_t i = 0, j = 0;
+  auto is_digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  while (i < a.size() && j < b.size()) {
+    if (is_digit(a[i]) && is_digit(b[j])) {
+      size_t i_end = i, j_end = j;
+      while (i_end < a.size() && is_digit(a[i_end])) ++i_end;
+      while (j_end < b.size() && is_digit(b[j_end])) ++j_end;
+      // Compare by value without overflow: strip leading zeros, then length, then digits.
+      size_t i_start = i, j_start = j;
+      while (i_start + 1 < i_end && a[i_start] == '0') ++i_start;
+      while (j_start + 1 < j_end && b[j_start] == '0') ++j_start;
+      std::string_view x = a.substr(i_start, i_end - i_start);
+      std::string_view y = b.substr(j_start, j_end - j_start);
+      if (x.size() != y.size()) return x.size() < y.size();
+      if (x != y) return x < y;
+      // Equal values: fewer leading zeros first, so the order stays total.
+      if (i_end - i != j_end - j) return i_end - i < j_end - j;
+      i = i_end;
+      j = j_end;
+    } else {
+      if (a[i] != b[j]) return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[j]);
+      ++i;
+      ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
+std::optional<double> budget_from_name(std::string_view name) {
+  static const std::regex size_pattern("(^|[^0-9])(10x10|12x12|15x15)([^0-9]|$)");
+  std::string text(name);
+  std::smatch match;
+  if (!std::regex_search(text, match, size_pattern)) return std::nullopt;
+  if (match[2] == "10x10") return 5.0;
+  if (match[2] == "12x12") return 20.0;
+  return 40.0;
+}
+
+Suite discover_suite(const std::string& dir, const std::string& domain_path, int first) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw FlaxError(ExitCode::kBadInput, "flax bench: suite " + dir + ": not a folder");
+  }
+  Suite suite;
+  suite.dir = dir;
+  fs::path path = fs::path(dir).lexically_normal();
+  if (path.filename().empty()) path = path.parent_path();
+  suite.name = path.filename().string();
+  if (suite.name.empty() || suite.name == ".") suite.name = fs::absolute(path).filename().string();
+  suite.domain_path = domain_path.empty() ? (fs::path(dir) / "domain.pddl").string() : domain_path;
+  if (!fs::is_regular_file(suite.domain_path, ec)) {
+    throw FlaxError(ExitCode::kBadInput,
+                    "flax bench: suite " + dir + ": no domain file " + suite.domain_path +
+                        (domain_path.empty() ? " (expected DIR/domain.pddl or --domain FILE)" : ""));
+  }
+  fs::path domain_canonical = fs::weakly_canonical(suite.domain_path, ec);
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (!entry.is_regular_file()) continue;
+    if (entry.path().extension() != ".pddl") continue;
+    if (entry.path().filename() == "domain.pddl") continue;
+    if (fs::weakly_canonical(entry.path(), ec) == domain_canonical) continue;
+    suite.tasks.push_back(entry.path().filename().string());
+  }
+  if (ec) throw FlaxError(ExitCode::kBadInput, "flax bench: suite " + dir + ": " + ec.message());
+  std::sort(suite.tasks.begin(), suite.tasks.end(),
+            [](const std::string& a, const std::string& b) { return natural_less(a, b); });
+  if (first > 0 && static_cast<size_t>(first) < suite.tasks.size()) suite.tasks.resize(first);
+  if (suite.tasks.empty()) {
+    throw FlaxError(ExitCode::kBadInput, "flax bench: suite " + dir + ": no task (.pddl) files");
+  }
+  return suite;
+}
+
+std::string RunSpec::key() const {
+  return suite + '\t' + task + '\t' + method + '\t' + std::to_string(seed);
+}
+
+std::vector<RunSpec> plan_runs(const std::vector<Suite>& suites,
+                               const std::vector<std::string>& methods,
+                               const std::vector<std::string>& models) {
+  std::vector<RunSpec> runs;
+  for (const Suite& suite : suites) {
+    for (const std::string& task : suite.tasks) {
+      for (const std::string& method : methods) {
+        for (size_t seed = 0; seed < models.size(); ++seed) {
+          RunSpec run;
+          run.suite = suite.name;
+          run.task = task;
+          run.domain_path = suite.domain_path;
+          run.problem_path = (fs::path(suite.dir) / task).string();
+          run.method = method;
+          run.seed = static_cast<int>(seed);
+          run.budget = suite.budget;
+          run.model = models[seed];
+          runs.push_back(std::move(run));
+        }
+      }
+    }
+  }
+  return runs;
+}
+
+std::vector<RunSpec> shard(const std::vector<RunSpec>& runs, int index, int count) {
+  if (count < 1 || index < 0 || index >= count) {
+    throw FlaxError(ExitCode::kUsage, "flax bench: shard " + std::to_string(index) + "/" +
+                                          std::to_string(count) +
+                                          ": expected i/N with N >= 1 and 0 <= i < N");
+  }
+  std::vector<RunSpec> mine;
+  for (size_t i = static_cast<size_t>(index); i < runs.size(); i += static_cast<size_t>(count)) {
+    mine.push_back(runs[i]);
+  }
+  return mine;
+}
+
+std::pair<int, int> parse_shard(std::string_view text) {
+  auto slash = text.find('/');
+  auto bad = [&] {
+    return FlaxError(ExitCode::kUsage, "flax bench: --shard " + std::string(text) +
+                                           ": expected i/N (0-based i, e.g. 0/4 ... 3/4)");
+  };
+  if (slash == std::string_view::npos) throw bad();
+  int index = 0, count = 0;
+  auto parse = [&](std::string_view part, int* value) {
+    auto result = std::from_chars(part.data(), part.data() + part.size(), *value);
+    return result.ec == std::errc() && result.ptr == part.data() + part.size() && !part.empty();
+  };
+  if (!parse(text.substr(0, slash), &index) || !parse(text.substr(slash + 1), &count)) throw bad();
+  if (count < 1 || index < 0 || index >= count) throw bad();
+  return {index, count};
+}
+
+}  // namespace flax::bench

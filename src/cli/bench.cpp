@@ -1,0 +1,252 @@
+// `flax bench`: runs suites of tasks, one child process per run, rows appended to a JSONL file.
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <climits>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "cli/command.hpp"
+#include "flax/bench.hpp"
+#include "flax/errors.hpp"
+
+namespace flax::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::atomic<bool> interrupted{false};
+
+void on_signal(int) { interrupted = true; }
+
+std::string self_executable() {
+  char path[PATH_MAX];
+  ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
+  if (n <= 0) throw FlaxError(ExitCode::kInternal, "flax bench: cannot find the flax executable");
+  return std::string(path, static_cast<size_t>(n));
+}
+
+struct BenchArgs {
+  std::vector<std::string> suites, methods, budgets;
+  int seeds = 1;
+  std::string model_pattern, domain, out, shard, keep_plans, planner_command;
+  double time_limit = 0, grace = 3;
+  int first = 0;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int64_t memory_mb = 4096;
+  bool no_progress = false, dry_run = false;
+};
+
+double parse_seconds(const std::string& text, const std::string& what) {
+  try {
+    size_t used = 0;
+    double value = std::stod(text, &used);
+    if (used == text.size() && value > 0) return value;
+  } catch (const std::exception&) {
+  }
+  throw FlaxError(ExitCode::kUsage, "flax bench: " + what + ": expected seconds > 0, got \"" +
+                                        text + "\"");
+}
+
+std::vector<std::string> split_words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> words;
+  for (std::string word; in >> word;) words.push_back(word);
+  return words;
+}
+
+int run(const BenchArgs& args) {
+  static const std::vector<std::string> known = {"pure", "ploi", "ploi+comp", "ploi+relax",
+                                                 "flax"};
+  if (args.planner_command.empty()) {
+    for (const std::string& method : args.methods) {
+      if (std::find(known.begin(), known.end(), method) == known.end()) {
+        throw FlaxError(ExitCode::kUsage, "flax bench: unknown method \"" + method +
+                                              "\" (expected pure, ploi, ploi+comp, ploi+relax "
+                                              "or flax)");
+      }
+    }
+  }
+  if (args.seeds < 1) throw FlaxError(ExitCode::kUsage, "flax bench: --seeds must be >= 1");
+  std::vector<std::string> models;
+  if (args.model_pattern.empty()) {
+    if (args.seeds > 1) {
+      throw FlaxError(ExitCode::kUsage,
+                      "flax bench: --seeds " + std::to_string(args.seeds) +
+                          " needs --model-pattern (one GNN per seed, e.g. "
+                          "models/mazenamo_seed{seed}.json)");
+    }
+    models.push_back("");
+  } else {
+    for (int seed = 0; seed < args.seeds; ++seed) {
+      std::string model = args.model_pattern;
+      for (size_t at; (at = model.find("{seed}")) != std::string::npos;) {
+        model.replace(at, 6, std::to_string(seed));
+      }
+      if (args.seeds > 1 && model == args.model_pattern) {
+        throw FlaxError(ExitCode::kUsage,
+                        "flax bench: --model-pattern has no {seed} but --seeds is > 1");
+      }
+      std::error_code ec;
+      if (!fs::is_regular_file(model, ec)) {
+        throw FlaxError(ExitCode::kBadInput, "flax bench: model of seed " +
+                                                 std::to_string(seed) + " not found: " + model);
+      }
+      models.push_back(model);
+    }
+  }
+
+  std::vector<std::pair<std::string, double>> budgets;
+  for (const std::string& entry : args.budgets) {
+    auto eq = entry.rfind('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw FlaxError(ExitCode::kUsage, "flax bench: --budget " + entry + ": expected DIR=SECONDS");
+    }
+    budgets.emplace_back(entry.substr(0, eq),
+                         parse_seconds(entry.substr(eq + 1), "--budget " + entry));
+  }
+  std::vector<bool> budget_used(budgets.size(), false);
+  std::vector<bench::Suite> suites;
+  for (const std::string& dir : args.suites) {
+    bench::Suite suite = bench::discover_suite(dir, args.domain, args.first);
+    std::optional<double> budget;
+    for (size_t i = 0; i < budgets.size(); ++i) {
+      fs::path given = fs::path(budgets[i].first).lexically_normal();
+      if (given == fs::path(dir).lexically_normal() || given.string() == suite.name ||
+          (given.filename().empty() && given.parent_path() == fs::path(dir).lexically_normal())) {
+        budget = budgets[i].second;
+        budget_used[i] = true;
+      }
+    }
+    if (!budget && args.time_limit > 0) budget = args.time_limit;
+    if (!budget) budget = bench::budget_from_name(suite.name);
+    if (!budget) {
+      throw FlaxError(ExitCode::kUsage, "flax bench: no budget for suite " + dir +
+                                            ": pass --time-limit B or --budget " + dir +
+                                            "=B (only 10x10, 12x12, 15x15 suites have defaults)");
+    }
+    suite.budget = *budget;
+    for (const bench::Suite& other : suites) {
+      if (other.name == suite.name) {
+        throw FlaxError(ExitCode::kUsage, "flax bench: two suites named " + suite.name +
+                                              " (rows are keyed by the folder name)");
+      }
+    }
+    suites.push_back(std::move(suite));
+  }
+  for (size_t i = 0; i < budgets.size(); ++i) {
+    if (!budget_used[i]) {
+      throw FlaxError(ExitCode::kUsage, "flax bench: --budget " + budgets[i].first +
+                                            "=...: no such --suite");
+    }
+  }
+
+  std::vector<bench::RunSpec> runs = bench::plan_runs(suites, args.methods, models);
+  if (!args.shard.empty()) {
+    auto [index, count] = bench::parse_shard(args.shard);
+    runs = bench::shard(runs, index, count);
+  }
+
+  if (args.dry_run) {
+    bench::ResultsFile existing = bench::read_results(args.out);
+    std::set<std::string> done;
+    for (const bench::Row& row : existing.rows) done.insert(row.key());
+    for (const bench::RunSpec& spec : runs) {
+      std::cout << spec.suite << "\t" << spec.task << "\t" << spec.method << "\t" << spec.seed
+                << "\t" << spec.budget << "\t" << (done.count(spec.key()) ? "done" : "todo")
+                << "\n";
+    }
+    return 0;
+  }
+
+  bench::RunnerConfig config;
+  config.command = args.planner_command.empty() ? bench::flax_plan_command(self_executable())
+                                                : split_words(args.planner_command);
+  if (config.command.empty()) {
+    throw FlaxError(ExitCode::kUsage, "flax bench: --planner-command is empty");
+  }
+  config.grace_seconds = args.grace;
+  config.memory_mb = args.memory_mb;
+  config.keep_plans_dir = args.keep_plans;
+
+  bench::BenchOptions options;
+  options.jobs = args.jobs;
+  options.out_path = args.out;
+  options.progress = !args.no_progress;
+
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+
+  bench::BenchSummary summary = bench::run_benchmark(runs, config, options, &interrupted);
+
+  std::fprintf(stderr,
+               "flax bench: %lld runs done (%lld solved), %lld already in %s; harness overhead "
+               "per run: median %.1f ms\n",
+               static_cast<long long>(summary.executed), static_cast<long long>(summary.solved),
+               static_cast<long long>(summary.skipped), args.out.c_str(),
+               bench::median(summary.overheads) * 1000);
+  if (summary.interrupted) {
+    std::fprintf(stderr, "flax bench: interrupted; run the same command again to resume\n");
+    return 130;
+  }
+  if (summary.invalid_plans > 0) {
+    std::fprintf(stderr, "flax bench: WARNING: %lld INVALID PLAN(S); see the rows with status "
+                 "\"invalid-plan\"\n", static_cast<long long>(summary.invalid_plans));
+    return static_cast<int>(ExitCode::kInvalidPlan);
+  }
+  return 0;
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  app.add_option("--suite", args->suites, "Suite folders (every .pddl but the domain is a task)")
+      ->required()
+      ->expected(1, INT_MAX);
+  app.add_option("--method", args->methods, "Methods: pure, ploi, ploi+comp, ploi+relax, flax")
+      ->required()
+      ->expected(1, INT_MAX);
+  app.add_option("--seeds", args->seeds, "Number of seeds (one model each), default 1");
+  app.add_option("--model-pattern", args->model_pattern,
+                 "Model of each seed, {seed} replaced (e.g. models/mazenamo_seed{seed}.json); "
+                 "default: the planner's default model, one seed");
+  app.add_option("--time-limit", args->time_limit, "Budget per run in seconds, every suite");
+  app.add_option("--budget", args->budgets,
+                 "DIR=SECONDS, budget of one suite (default by maze size: 10x10 5, 12x12 20, "
+                 "15x15 40)");
+  app.add_option("--domain", args->domain, "Domain file (default: each suite's domain.pddl)");
+  app.add_option("--first", args->first, "Only the first N tasks of each suite (natural order)");
+  app.add_option("--out", args->out, "Results file (JSON Lines; appended, resumed)")->required();
+  app.add_option("--jobs", args->jobs, "Runs at a time (default: the cores)");
+  app.add_option("--shard", args->shard, "i/N: run only the i-th of N shares of the rows (0-based)");
+  app.add_option("--memory-limit", args->memory_mb, "Address-space cap per run in MB; 0 = none")
+      ->default_val(4096);
+  app.add_option("--grace", args->grace,
+                 "Seconds past the budget before a run is killed (default 3)");
+  app.add_option("--keep-plans", args->keep_plans, "Copy valid plans to DIR/suite/method/seedS/");
+  app.add_option("--planner-command", args->planner_command,
+                 "Run this instead of `flax plan` (words; {domain} {problem} {method} {budget} "
+                 "{seed} {model} {model-option} {stats} {plan} are replaced)");
+  app.add_flag("--no-progress", args->no_progress, "No progress bar");
+  app.add_flag("--dry-run", args->dry_run, "List this shard's rows (todo/done) and exit");
+  return [args] {
+    if (args->jobs < 1) throw FlaxError(ExitCode::kUsage, "flax bench: --jobs must be >= 1");
+    if (args->grace < 0) throw FlaxError(ExitCode::kUsage, "flax bench: --grace must be >= 0");
+    return run(*args);
+  };
+}
+
+const bool registered = register_command(
+    {"bench", "Run methods on suites of tasks, one child process per run (JSON Lines results)",
+     setup});
+
+}  // namespace
+}  // namespace flax::cli

@@ -1,0 +1,73 @@
+// `flax report`: the paper's table (SR and WPT per suite and method) from benchmark results.
+#include <fstream>
+#include <iostream>
+
+#include "cli/command.hpp"
+#include "flax/bench.hpp"
+#include "flax/errors.hpp"
+
+namespace flax::cli {
+namespace {
+
+struct ReportArgs {
+  std::vector<std::string> files;
+  std::string format = "md", svg, out, time = "wall";
+  bool svg_log = false;
+};
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream file(path, std::ios::binary);
+  file << text;
+  if (!file) throw FlaxError(ExitCode::kBadInput, "flax report: cannot write " + path);
+}
+
+int run(const ReportArgs& args) {
+  std::vector<bench::Row> rows;
+  for (const std::string& path : args.files) {
+    std::ifstream probe(path);
+    if (!probe) throw FlaxError(ExitCode::kBadInput, "flax report: cannot read " + path);
+    bench::ResultsFile file = bench::read_results(path);
+    for (const std::string& warning : file.warnings) std::cerr << "flax report: " << warning << "\n";
+    rows.insert(rows.end(), file.rows.begin(), file.rows.end());
+  }
+  if (rows.empty()) throw FlaxError(ExitCode::kBadInput, "flax report: no result rows");
+  bench::Report report = bench::make_report(
+      rows, args.time == "planner" ? bench::TimeSource::kPlanner : bench::TimeSource::kWall);
+  std::string text = args.format == "csv"    ? bench::render_csv(report)
+                     : args.format == "json" ? bench::render_json(report)
+                                             : bench::render_markdown(report);
+  if (args.out.empty()) {
+    std::cout << text;
+  } else {
+    write_text(args.out, text);
+  }
+  if (!args.svg.empty()) write_text(args.svg, bench::render_svg(report, args.svg_log));
+  if (!report.invalid_plans.empty()) {
+    std::cerr << "flax report: WARNING: " << report.invalid_plans.size()
+              << " invalid plan(s) in the results (counted as failures)\n";
+  }
+  return 0;
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto args = std::make_shared<ReportArgs>();
+  app.add_option("results", args->files, "Results files of flax bench (JSON Lines; merged)")
+      ->required()
+      ->expected(1, INT_MAX);
+  app.add_option("--format", args->format, "md (default), csv or json")
+      ->check(CLI::IsMember({"md", "csv", "json"}));
+  app.add_option("--out", args->out, "Write the table here instead of stdout");
+  app.add_option("--svg", args->svg, "Also write the success-rate-over-time chart (SVG)");
+  app.add_flag("--svg-log", args->svg_log, "Log-scale time axis in the chart");
+  app.add_option("--time", args->time,
+                 "Which time WPT uses: wall (measured by the harness, default) or planner "
+                 "(the planner's own total_seconds)")
+      ->check(CLI::IsMember({"wall", "planner"}));
+  return [args] { return run(*args); };
+}
+
+const bool registered = register_command(
+    {"report", "Tabulate flax bench results: SR and WPT per suite and method, SVG chart", setup});
+
+}  // namespace
+}  // namespace flax::cli

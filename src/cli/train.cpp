@@ -1,0 +1,195 @@
+// `flax train`: label problems with optimal plans, train the importance network, save the model;
+// `flax train --evaluate`: measure a model against optimal-plan labels.
+//
+//   flax train --domain D --problems DIR... --out MODEL [--seed S] [--epochs 301]
+//              [--time-cap 120] [--label-cache DIR | --no-label-cache] [--threads 2]
+//   flax train --evaluate --domain D --problems DIR... [--model MODEL] [--limit 30]
+//              [--time-cap 10]
+//
+// Labels come from astar-lmcut under the per-task time cap, on --threads threads; tasks that time
+// out (or are unsolvable) are skipped and counted. Labels are cached per problem (keyed by a
+// hash of the domain and problem texts) in --label-cache, by default $XDG_CACHE_HOME/flax/labels
+// (~/.cache/flax/labels). Progress (labels, then one line per epoch with the train and
+// validation loss) goes to stderr; the evaluation table goes to stdout.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/command.hpp"
+#include "flax/errors.hpp"
+#include "flax/learn.hpp"
+#include "flax/methods.hpp"
+#include "flax/pddl.hpp"
+#include "methods/labels.hpp"
+
+namespace flax::cli {
+namespace {
+
+struct TrainCliOptions {
+  std::string domain;
+  std::vector<std::string> problems;
+  std::string out;
+  std::string model;
+  uint64_t seed = 0;
+  int epochs = 301;
+  int batch_size = 16;
+  double learning_rate = 1e-3;
+  double time_cap = -1;  // < 0: 120 s for training, 10 s for evaluation
+  std::string label_cache;
+  bool no_label_cache = false;
+  int threads = 2;
+  bool evaluate = false;
+  int limit = 30;
+  bool quiet = false;
+};
+
+std::string default_label_cache() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+    return (std::filesystem::path(xdg) / "flax" / "labels").string();
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return (std::filesystem::path(home) / ".cache" / "flax" / "labels").string();
+  return ".flax-cache/labels";
+}
+
+LabelOptions label_options(const TrainCliOptions& options, double default_cap) {
+  LabelOptions labels;
+  labels.time_cap_seconds = options.time_cap >= 0 ? options.time_cap : default_cap;
+  labels.threads = options.threads;
+  if (!options.no_label_cache)
+    labels.cache_dir = options.label_cache.empty() ? default_label_cache() : options.label_cache;
+  return labels;
+}
+
+LabelSet compute_labels(const TrainCliOptions& options, const std::vector<std::string>& files,
+                        const LabelOptions& labels) {
+  size_t done = 0;
+  auto progress = [&](const std::string& file, const TaskLabel& label) {
+    ++done;
+    if (options.quiet) return;
+    fmt::print(stderr, "label {}/{} {}: {}{} ({:.2f} s{})\n", done, files.size(),
+               std::filesystem::path(file).filename().string(), to_string(label.status),
+               label.status == LabelStatus::kLabeled
+                   ? fmt::format(", {} important", label.important.size())
+                   : std::string(),
+               label.seconds, label.from_cache ? ", cached" : "");
+  };
+  LabelSet set = label_problems(options.domain, files, labels, progress);
+  if (!options.quiet) {
+    fmt::print(stderr, "labels: {} of {} tasks labelled ({} from the cache), {} timed out, "
+               "{} unsolvable\n",
+               set.examples.size(), files.size(), set.from_cache, set.timed_out, set.unsolvable);
+  }
+  return set;
+}
+
+int run_train(const TrainCliOptions& options) {
+  if (options.out.empty()) throw FlaxError(ExitCode::kUsage, "flax train: --out MODEL is required");
+  const std::vector<std::string> files = problem_files(options.problems);
+  if (files.empty()) throw FlaxError(ExitCode::kBadInput, "flax train: no problem files found");
+  const LabelOptions labels = label_options(options, 120.0);
+  LabelSet set = compute_labels(options, files, labels);
+  if (set.examples.empty())
+    throw FlaxError(ExitCode::kOutOfTime, "flax train: no task could be labelled in time");
+
+  TrainingOptions training;
+  training.seed = options.seed;
+  training.epochs = options.epochs;
+  training.batch_size = options.batch_size;
+  training.learning_rate = options.learning_rate;
+  if (!options.quiet) {
+    training.on_epoch = [&](const EpochReport& report) {
+      fmt::print(stderr, "epoch {}/{} train loss {:.5f} validation loss {:.5f}\n",
+                 report.epoch + 1, options.epochs, report.train_loss, report.validation_loss);
+    };
+  }
+  ImportanceModel model = train_importance_model(set.examples, training);
+  TrainingProvenance& provenance = model.provenance();
+  provenance.problem_sources = options.problems;
+  provenance.num_skipped = set.timed_out + set.unsolvable;
+  provenance.label_engine = labels.engine;
+  provenance.label_time_cap_seconds = labels.time_cap_seconds;
+  model.save(options.out);
+  if (!options.quiet) {
+    fmt::print(stderr, "saved {} (kept epoch {}, validation loss {:.5f})\n", options.out,
+               provenance.best_epoch + 1, provenance.final_validation_loss);
+  }
+  return 0;
+}
+
+int run_evaluate(const TrainCliOptions& options) {
+  std::string model_path = options.model;
+  if (model_path.empty()) {
+    const auto domain = load_domain(options.domain);
+    const auto found = default_model_path(domain->name);
+    if (!found) throw FlaxError(ExitCode::kBadInput, "no shipped model for domain '" + domain->name + "'; pass --model");
+    model_path = *found;
+  }
+  const LabelOptions labels = label_options(options, 10.0);
+  fmt::print("model {}\nlabels: {} within {} s per task; first {} tasks of each set\n", model_path,
+             labels.engine, labels.time_cap_seconds, options.limit);
+  fmt::print("{:<28} {:>5} {:>7} {:>9} {:>7} {:>9} {:>6}\n", "problems", "tasks", "skipped",
+             "threshold", "recall", "precision", "kept");
+  std::unique_ptr<ImportanceModel> model;
+  for (const std::string& dir : options.problems) {
+    std::vector<std::string> files = problem_files({dir});
+    if (options.limit > 0 && files.size() > static_cast<size_t>(options.limit))
+      files.resize(options.limit);
+    LabelSet set = compute_labels(options, files, labels);
+    if (!model && !set.examples.empty()) {
+      model = std::make_unique<ImportanceModel>(
+          ImportanceModel::load(model_path, set.examples.front().task.domain->name));
+    }
+    for (double threshold : {0.81, 0.5, 0.2}) {
+      ImportanceQuality quality;
+      quality.threshold = threshold;
+      for (const LabeledTask& example : set.examples)
+        quality.add(example.task, model->score(example.task), example.important);
+      fmt::print("{:<28} {:>5} {:>7} {:>9.2f} {:>7.3f} {:>9.3f} {:>6.3f}\n",
+                 std::filesystem::path(dir).filename().string(), set.examples.size(),
+                 files.size() - set.examples.size(), threshold, quality.recall(),
+                 quality.precision(), quality.kept_fraction());
+      if (set.examples.empty()) break;
+    }
+  }
+  fmt::print("recall/precision: of objects scoring >= threshold against the labels; kept: "
+             "objects scoring >= threshold plus goal objects, over all objects\n");
+  return 0;
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto options = std::make_shared<TrainCliOptions>();
+  app.add_option("--domain", options->domain, "PDDL domain file")->required();
+  app.add_option("--problems", options->problems, "problem directories (or files)")
+      ->required()
+      ->expected(1, -1);
+  app.add_option("--out", options->out, "where to write the model (JSON)");
+  app.add_option("--seed", options->seed, "seed of the initial weights and the shuffles");
+  app.add_option("--epochs", options->epochs, "training epochs (default 301)");
+  app.add_option("--batch-size", options->batch_size, "graphs per batch (default 16)");
+  app.add_option("--learning-rate", options->learning_rate, "Adam's learning rate (default 1e-3)");
+  app.add_option("--time-cap", options->time_cap,
+                 "seconds per task for the astar-lmcut labels (default 120; 10 with --evaluate)");
+  app.add_option("--label-cache", options->label_cache,
+                 "label cache directory (default $XDG_CACHE_HOME/flax/labels)");
+  app.add_flag("--no-label-cache", options->no_label_cache, "neither read nor write label caches");
+  app.add_option("--threads", options->threads, "labelling threads (default 2)");
+  app.add_flag("--evaluate", options->evaluate,
+               "measure --model (default: the shipped one) on the problem sets instead");
+  app.add_option("--model", options->model, "model to evaluate (with --evaluate)");
+  app.add_option("--limit", options->limit,
+                 "with --evaluate: first N tasks of each set (default 30; 0: all)");
+  app.add_flag("-q,--quiet", options->quiet, "no progress on stderr");
+  return [options] { return options->evaluate ? run_evaluate(*options) : run_train(*options); };
+}
+
+const bool registered = register_command(
+    {"train", "train the object-importance GNN from optimal plans (or --evaluate a model)",
+     setup});
+
+}  // namespace
+}  // namespace flax::cli

@@ -1,0 +1,293 @@
+// The five methods as policies over restrict / relax / complement / plan_attempt.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "flax/errors.hpp"
+#include "flax/methods.hpp"
+
+namespace flax {
+
+const char* to_string(Method method) {
+  switch (method) {
+    case Method::kPure: return "pure";
+    case Method::kPloi: return "ploi";
+    case Method::kPloiComp: return "ploi+comp";
+    case Method::kPloiRelax: return "ploi+relax";
+    case Method::kFlax: return "flax";
+  }
+  return "?";
+}
+
+std::vector<std::string> method_names() { return {"flax", "ploi", "ploi+comp", "ploi+relax", "pure"}; }
+
+Method parse_method(const std::string& name) {
+  for (Method m : {Method::kPure, Method::kPloi, Method::kPloiComp, Method::kPloiRelax,
+                   Method::kFlax}) {
+    if (name == to_string(m)) return m;
+  }
+  throw FlaxError(ExitCode::kUsage,
+                  fmt::format("unknown method '{}', expected flax, ploi, ploi+comp, ploi+relax or pure",
+                              name));
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Without a budget the intermediate steps still need boundaries; they are placed as if the budget
+// were this long, and the last step runs unbounded.
+constexpr double kNominalBudgetSeconds = 60.0;
+
+bool is_budget_status(SearchStatus status) {
+  return status == SearchStatus::kTimeLimit || status == SearchStatus::kMemoryLimit;
+}
+
+class MethodRun {
+ public:
+  MethodRun(const LiftedTask& task, const MethodOptions& options)
+      : task_(task), options_(options), start_(Clock::now()),
+        in_set_(task.num_objects(), 0) {
+    result_.objects_total = task.num_objects();
+    budget_ = options.time_limit > 0 ? Deadline::in_seconds(options.time_limit) : Deadline();
+  }
+
+  MethodResult run() {
+    check_inputs();
+    switch (options_.method) {
+      case Method::kPure:
+        attempt_full("full");
+        break;
+      case Method::kPloi:
+        ploi_phase(budget_);
+        break;
+      case Method::kPloiComp:
+        if (!ploi_phase(boundary(options_.step2_fraction)) && !done_) complement_phase();
+        break;
+      case Method::kPloiRelax:
+        if (!ploi_phase(boundary(options_.step1_fraction)) && !done_) {
+          if (relax_phase(boundary(options_.step2_fraction)) || done_) break;
+          if (rough_plan_failed_ && !options_.fallback) break;
+          final_attempt("enhanced", set_ids(), {});
+        }
+        break;
+      case Method::kFlax:
+        if (!ploi_phase(boundary(options_.step1_fraction)) && !done_) {
+          if (relax_phase(boundary(options_.step2_fraction)) || done_) break;
+          if (rough_plan_failed_ && !options_.fallback) break;
+          complement_phase();
+        }
+        break;
+    }
+    result_.seconds = elapsed();
+    if (!result_.plan && !done_) result_.status = last_status_;
+    return std::move(result_);
+  }
+
+ private:
+  void check_inputs() const {
+    Method m = options_.method;
+    if (m != Method::kPure && !options_.model) {
+      throw FlaxError(ExitCode::kUsage,
+                      fmt::format("method {} needs an importance model (--model)", to_string(m)));
+    }
+    if ((m == Method::kPloiRelax || m == Method::kFlax) && !options_.relaxation_rules) {
+      throw FlaxError(ExitCode::kUsage, fmt::format("method {} needs relaxation rules "
+                                                    "(--relax-rules)", to_string(m)));
+    }
+    if ((m == Method::kPloiComp || m == Method::kFlax) && !options_.complementary_rules) {
+      throw FlaxError(ExitCode::kUsage, fmt::format("method {} needs complementary rules "
+                                                    "(--comp-rules)", to_string(m)));
+    }
+  }
+
+  SearchOptions search_options() const {
+    SearchOptions search;
+    search.engine = options_.engine;
+    search.memory_limit_mb = options_.memory_limit_mb;
+    search.node_limit = options_.node_limit;
+    return search;
+  }
+
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  // The deadline `fraction` of the budget after the start (never later than the budget).
+  Deadline boundary(double fraction) const {
+    double budget = options_.time_limit > 0 ? options_.time_limit : kNominalBudgetSeconds;
+    auto end = start_ + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(budget * fraction));
+    Deadline step(end);
+    return budget_.unlimited() || step.end() < budget_.end() ? step : budget_;
+  }
+
+  std::vector<ObjectId> set_ids() const {
+    std::vector<ObjectId> ids;
+    for (ObjectId o = 0; o < task_.num_objects(); ++o) {
+      if (in_set_[o]) ids.push_back(o);
+    }
+    return ids;
+  }
+
+  bool set_is_full() const {
+    return std::all_of(in_set_.begin(), in_set_.end(), [](char c) { return c != 0; });
+  }
+
+  // Adds `object` to the working set; records why when it is new.
+  void add(ObjectId object, std::string reason, std::vector<AddedObject>* added) {
+    if (in_set_[object]) return;
+    in_set_[object] = 1;
+    if (added) added->push_back({task_.object_names[object], std::move(reason)});
+  }
+
+  // Runs one attempt on `objects` (ids of the full task). Returns true when it produced a plan
+  // valid on the full task (which then becomes the result).
+  bool attempt(const std::string& step, const std::vector<ObjectId>& objects,
+               const Deadline& deadline, std::vector<AddedObject> added,
+               std::optional<double> threshold) {
+    StepReport report;
+    report.step = step;
+    report.threshold = threshold;
+    report.added = std::move(added);
+    AttemptResult outcome;
+    if (static_cast<int>(objects.size()) >= task_.num_objects()) {
+      report.objects = task_.num_objects();
+      outcome = plan_attempt(task_, nullptr, search_options(), deadline);
+    } else {
+      LiftedTask subtask = task_.restrict(objects);
+      report.objects = subtask.num_objects();
+      outcome = plan_attempt(subtask, &task_, search_options(), deadline);
+    }
+    return record(std::move(report), outcome);
+  }
+
+  bool record(StepReport report, const AttemptResult& outcome) {
+    report.seconds = outcome.seconds;
+    report.ground_seconds = outcome.grounding.seconds;
+    report.status = outcome.status;
+    report.grounding = outcome.grounding;
+    report.search = outcome.search;
+    report.plan_valid_on_full = outcome.plan_on_full.has_value();
+    last_status_ = outcome.status;
+    bool full = report.objects >= task_.num_objects() && report.step != "relax";
+    result_.steps.push_back(std::move(report));
+    if (outcome.plan_on_full) {
+      result_.plan = outcome.plan_on_full;
+      result_.status = SearchStatus::kSolved;
+      result_.plan_cost = validate(task_, *result_.plan).cost;
+      result_.final_objects = set_ids();
+      done_ = true;
+      return true;
+    }
+    // The full task itself proved unsolvable: nothing any method can do.
+    if (full && outcome.status == SearchStatus::kUnsolvable) {
+      result_.status = SearchStatus::kUnsolvable;
+      done_ = true;
+    }
+    return false;
+  }
+
+  void attempt_full(const std::string& step) {
+    std::fill(in_set_.begin(), in_set_.end(), 1);
+    attempt(step, set_ids(), budget_, {}, std::nullopt);
+  }
+
+  // PLOI: goal objects plus scores above a falling threshold, until `deadline`. Returns true when
+  // solved. Leaves the last set in in_set_.
+  bool ploi_phase(const Deadline& deadline) {
+    if (scores_.empty()) scores_ = options_.model->score(task_);
+    std::vector<AddedObject> added;
+    for (ObjectId o : task_.goal_objects()) add(o, "goal", &added);
+    threshold_ = options_.initial_threshold;
+    for (ObjectId o = 0; o < task_.num_objects(); ++o) {
+      if (scores_[o] > threshold_) add(o, fmt::format("score {:.3f}", scores_[o]), &added);
+    }
+    while (!deadline.expired()) {
+      if (attempt("ploi", set_ids(), deadline, std::move(added), threshold_)) return true;
+      if (done_ || is_budget_status(last_status_) || set_is_full()) return false;
+      // Unsolvable, or its plan fails on the full task: lower the threshold until some object
+      // not yet in the set passes it.
+      added.clear();
+      double best_outside = -1.0;
+      for (ObjectId o = 0; o < task_.num_objects(); ++o) {
+        if (!in_set_[o]) best_outside = std::max(best_outside, scores_[o]);
+      }
+      while (threshold_ >= best_outside && threshold_ > 0) threshold_ *= options_.threshold_decay;
+      if (threshold_ < 1e-12) threshold_ = -1.0;  // scores of exactly 0: admit everything
+      for (ObjectId o = 0; o < task_.num_objects(); ++o) {
+        if (scores_[o] > threshold_) add(o, fmt::format("score {:.3f}", scores_[o]), &added);
+      }
+    }
+    return false;
+  }
+
+  // Step 2: the rough plan of the rule-relaxed full task; its objects join the set.
+  bool relax_phase(const Deadline& deadline) {
+    LiftedTask relaxed = options_.relaxation_rules->apply(task_);
+    StepReport report;
+    report.step = "relax";
+    report.objects = relaxed.num_objects();
+    AttemptResult outcome =
+        plan_attempt(relaxed, &task_, search_options(), deadline);
+    bool have_rough_plan = outcome.plan_on_subtask.has_value();
+    std::vector<AddedObject> added;
+    if (have_rough_plan) {
+      for (const PlanStep& step : outcome.plan_on_subtask->steps) {
+        for (ObjectId arg : step.args) {
+          auto full_id = task_.find_object(relaxed.object_names[arg]);
+          if (full_id) add(*full_id, "rough plan", &added);
+        }
+      }
+    }
+    rough_plan_failed_ = !have_rough_plan;
+    // Objects the rough plan brings are reported with the next attempt, which searches them.
+    pending_added_ = std::move(added);
+    // A rough plan that already holds on the full task is a plan.
+    return record(std::move(report), outcome);
+  }
+
+  void complement_phase() {
+    std::vector<AddedObject> added = std::move(pending_added_);
+    pending_added_.clear();
+    std::vector<ObjectId> before = set_ids();
+    for (const auto& [object, rule] : options_.complementary_rules->complete(task_, before)) {
+      add(object, "rule " + rule, &added);
+    }
+    final_attempt("complement", set_ids(), std::move(added));
+  }
+
+  // The last step: the rest of the budget on `objects`; with fallback, the full task after it.
+  void final_attempt(const std::string& step, const std::vector<ObjectId>& objects,
+                     std::vector<AddedObject> added) {
+    if (!pending_added_.empty()) {
+      added.insert(added.end(), pending_added_.begin(), pending_added_.end());
+      pending_added_.clear();
+    }
+    if (attempt(step, objects, budget_, std::move(added), std::nullopt) || done_) return;
+    if (!options_.fallback || budget_.expired() || is_budget_status(last_status_)) return;
+    attempt_full("fallback");
+  }
+
+  const LiftedTask& task_;
+  const MethodOptions& options_;
+  Clock::time_point start_;
+  Deadline budget_;
+  std::vector<char> in_set_;
+  std::vector<double> scores_;
+  double threshold_ = 0.0;
+  bool done_ = false;
+  bool rough_plan_failed_ = false;
+  std::vector<AddedObject> pending_added_;
+  SearchStatus last_status_ = SearchStatus::kTimeLimit;
+  MethodResult result_;
+};
+
+}  // namespace
+
+MethodResult run_method(const LiftedTask& task, const MethodOptions& options) {
+  return MethodRun(task, options).run();
+}
+
+}  // namespace flax

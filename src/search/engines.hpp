@@ -1,0 +1,46 @@
+// The search engines behind flax::search(): lazy and eager greedy best-first search and A*.
+//
+// Contract (all engines):
+// - Deterministic: successors in operator-id order, open lists FIFO among equal keys.
+// - The Deadline and node limit are checked on every expansion, resident memory every 256.
+//   std::bad_alloc during search is reported as kMemoryLimit, never thrown.
+// - kUnsolvable only when the open list ran empty and every pruned state was a reliable dead end
+//   (otherwise kExhausted).
+// - The heuristics may have been built on a copy of the task with other costs (LAMA's cost type
+//   "one"); the plan cost in the result always uses `task`'s costs.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "flax/ground_task.hpp"
+#include "flax/search.hpp"
+#include "search/heuristic.hpp"
+#include "search/search_space.hpp"
+
+namespace flax::search {
+
+struct GreedyConfig {
+  // Each heuristic gets an open list; with preferred_operators, also a preferred-only one.
+  std::vector<Heuristic*> heuristics;
+  bool preferred_operators = true;
+  // Priority bonus for the preferred lists whenever some heuristic reaches a new best value.
+  int64_t boost = 1000;
+};
+
+// Lazy GBFS (LAMA-first when given h^FF and landmark count): a successor is evaluated only when
+// popped, and enters the open lists with its parent's values; preferred successors are inserted
+// first. Closed states are never reopened.
+SearchResult lazy_greedy_search(const GroundTask& task, const GreedyConfig& config,
+                                const Limits& limits);
+
+// Eager GBFS: successors are evaluated on generation and queued with their own values; a
+// successor reached by a preferred operator of its parent also enters the preferred lists.
+SearchResult eager_greedy_search(const GroundTask& task, const GreedyConfig& config,
+                                 const Limits& limits);
+
+// A*: f = g + h, ties broken on smaller h, then FIFO. A state reached again with a smaller g is
+// reopened (needed for optimality with inconsistent heuristics). Optimal with admissible h.
+SearchResult astar_search(const GroundTask& task, Heuristic& heuristic, const Limits& limits);
+
+}  // namespace flax::search

@@ -1,0 +1,108 @@
+// run_search(): engine names -> configured engines (the "options are data" table of the design).
+#include "flax/search.hpp"
+
+#include <functional>
+#include <map>
+#include <memory>
+
+#include "flax/errors.hpp"
+#include "search/engines.hpp"
+#include "search/heuristic.hpp"
+
+namespace flax {
+
+const char* to_string(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::kSolved: return "solved";
+    case SearchStatus::kUnsolvable: return "unsolvable";
+    case SearchStatus::kTimeLimit: return "time-limit";
+    case SearchStatus::kMemoryLimit: return "memory-limit";
+    case SearchStatus::kNodeLimit: return "node-limit";
+    case SearchStatus::kExhausted: return "exhausted";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using search::Limits;
+
+// LAMA-first: lazy GBFS alternating h^FF and landmark count, both with preferred operators,
+// boost 1000, heuristics on unit costs (cost type "one"), no reopening.
+SearchResult lama_first(const GroundTask& task, const Limits& limits) {
+  GroundTask unit_copy;
+  const GroundTask* unit = &task;
+  if (!task.unit_cost) {
+    unit_copy = search::with_unit_costs(task);
+    unit = &unit_copy;
+  }
+  auto ff = search::make_hff(*unit);
+  auto landmarks = search::make_landmark_count(*unit);
+  search::GreedyConfig config;
+  config.heuristics = {ff.get(), landmarks.get()};
+  return search::lazy_greedy_search(task, config, limits);
+}
+
+// Eager GBFS with h^FF (unit costs) and its preferred operators, boost 1000.
+SearchResult gbfs_ff(const GroundTask& task, const Limits& limits) {
+  GroundTask unit_copy;
+  const GroundTask* unit = &task;
+  if (!task.unit_cost) {
+    unit_copy = search::with_unit_costs(task);
+    unit = &unit_copy;
+  }
+  auto ff = search::make_hff(*unit);
+  search::GreedyConfig config;
+  config.heuristics = {ff.get()};
+  return search::eager_greedy_search(task, config, limits);
+}
+
+using HeuristicFactory = std::unique_ptr<search::Heuristic> (*)(const GroundTask&);
+
+SearchResult astar_with(HeuristicFactory factory, const GroundTask& task, const Limits& limits) {
+  auto heuristic = factory(task);
+  return search::astar_search(task, *heuristic, limits);
+}
+
+using Engine = std::function<SearchResult(const GroundTask&, const Limits&)>;
+
+const std::map<std::string, Engine>& engines() {
+  static const std::map<std::string, Engine> table = {
+      {"lama-first", lama_first},
+      {"gbfs-ff", gbfs_ff},
+      {"astar-lmcut",
+       [](const GroundTask& t, const Limits& l) { return astar_with(search::make_lmcut, t, l); }},
+      {"astar-blind",
+       [](const GroundTask& t, const Limits& l) { return astar_with(search::make_blind, t, l); }},
+      {"astar-hmax",
+       [](const GroundTask& t, const Limits& l) { return astar_with(search::make_hmax, t, l); }},
+  };
+  return table;
+}
+
+}  // namespace
+
+SearchResult run_search(const GroundTask& task, const SearchOptions& options) {
+  const auto& table = engines();
+  auto it = table.find(options.engine);
+  if (it == table.end()) {
+    std::string known;
+    for (const auto& [name, engine] : table) known += (known.empty() ? "" : ", ") + name;
+    throw FlaxError(ExitCode::kUsage,
+                    "flax: unknown search engine '" + options.engine + "' (expected one of: " +
+                        known + ")");
+  }
+  Limits limits;
+  limits.deadline = options.deadline;
+  limits.memory_limit_mb = options.memory_limit_mb;
+  limits.node_limit = options.node_limit;
+  return it->second(task, limits);
+}
+
+int64_t process_peak_memory_kb() { return search::peak_rss_kb(); }
+
+std::vector<std::string> search_engines() {
+  return {"lama-first", "gbfs-ff", "astar-lmcut", "astar-blind", "astar-hmax"};
+}
+
+}  // namespace flax

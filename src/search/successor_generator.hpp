@@ -1,0 +1,48 @@
+// SuccessorGenerator: the operators applicable in a state, without scanning every operator.
+//
+// A decision tree over precondition variables (as in Fast Downward): each node holds the
+// operators whose preconditions are all tested on the path to it, then switches on one variable
+// (a child per value) and has a "don't care" child for operators that do not mention that
+// variable. Lookup visits only the branches consistent with the state.
+//
+// Contract: applicable_operators() appends the applicable operator ids in increasing id order,
+// so successor order (and hence every tie-break downstream) is independent of the tree's shape.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "flax/ground_task.hpp"
+
+namespace flax::search {
+
+class SuccessorGenerator {
+ public:
+  explicit SuccessorGenerator(const GroundTask& task);
+
+  void applicable_operators(std::span<const int32_t> state, std::vector<int32_t>& out) const;
+
+  int num_nodes() const { return static_cast<int>(nodes_.size()); }
+
+ private:
+  struct Node {
+    int32_t ops_begin = 0;   // into ops_: operators decided at this node
+    int32_t ops_end = 0;
+    int32_t var = -1;        // switch variable, -1 if none
+    int32_t children = 0;    // into children_: domain_size(var) node ids (-1: none)
+    int32_t dont_care = -1;  // child for operators not mentioning var
+  };
+  struct Pending {
+    int32_t op;
+    int32_t cursor;  // index of the next untested precondition
+  };
+  int32_t build(std::vector<Pending>& items);
+
+  const GroundTask& task_;
+  std::vector<Node> nodes_;
+  std::vector<int32_t> ops_;
+  std::vector<int32_t> children_;
+};
+
+}  // namespace flax::search

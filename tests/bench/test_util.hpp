@@ -1,0 +1,51 @@
+// Helpers shared by the harness tests: scratch folders and hand-made rows.
+#pragma once
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "flax/bench.hpp"
+
+namespace flax::bench::testing {
+
+// A fresh folder under the system temp dir, removed with the object.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "flax-bench-test-XXXXXX").string();
+    char* made = mkdtemp(pattern.data());
+    path_ = made != nullptr ? made : "";
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  const std::string& path() const { return path_; }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(file(name), std::ios::binary) << text;
+  }
+
+ private:
+  std::string path_;
+};
+
+inline Row make_row(const std::string& suite, const std::string& task, const std::string& method,
+                    int seed, double budget, bool solved, double time_s) {
+  Row row;
+  row.suite = suite;
+  row.task = task;
+  row.method = method;
+  row.seed = seed;
+  row.budget = budget;
+  row.solved = solved;
+  row.status = solved ? "solved" : "time-limit";
+  row.time_s = time_s;
+  row.planner_time_s = time_s * 0.9;
+  return row;
+}
+
+}  // namespace flax::bench::testing

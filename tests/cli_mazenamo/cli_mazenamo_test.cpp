@@ -1,0 +1,265 @@
+// `flax mazenamo` and `flax render` end to end, including the HTML player in headless Chromium.
+#include <cairo.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "flax/mazenamo.hpp"
+#include "flax/pddl.hpp"
+#include "flax/plan.hpp"
+#include "methods/dataset_builder.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace flax;
+
+const std::string kExamples = std::string(FLAX_SOURCE_DIR) + "/data/examples/";
+const std::string kTask = kExamples + "mazenamo_10x10.pddl";
+const std::string kPlan = kExamples + "mazenamo_10x10.plan";
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+class FlaxMazenamo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(FLAX_BINARY)) << "build the flax target first: " << FLAX_BINARY;
+    dir_ = fs::temp_directory_path() /
+           ("flax_cli_mazenamo_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs `flax ARGS`; returns the exit code, stdout in out_, stderr in err_.
+  int flax(const std::string& args) {
+    std::string command = quote(FLAX_BINARY) + " " + args + " >" + quote((dir_ / "out").string()) +
+                          " 2>" + quote((dir_ / "err").string());
+    int status = std::system(command.c_str());
+    out_ = slurp(dir_ / "out");
+    err_ = slurp(dir_ / "err");
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+  std::string out_, err_;
+};
+
+TEST_F(FlaxMazenamo, ShowAndConvert) {
+  ASSERT_EQ(flax("mazenamo show " + quote(kTask)), 0) << err_;
+  EXPECT_EQ(out_, slurp(kExamples + "mazenamo_10x10.map"));
+  ASSERT_EQ(flax("mazenamo show " + quote(kExamples + "mazenamo_10x10.map") + " --json"), 0);
+  EXPECT_EQ(out_, slurp(kExamples + "mazenamo_10x10.json"));
+  ASSERT_EQ(flax("mazenamo convert " + quote(kExamples + "mazenamo_10x10.json") + " --out " +
+                 quote(path("t.pddl"))),
+            0)
+      << err_;
+  EXPECT_EQ(slurp(path("t.pddl")), slurp(kTask));
+  EXPECT_EQ(flax("mazenamo convert " + quote(kTask) + " --out " + quote(path("t.bmp"))), 2);
+  std::ofstream(path("bad.map")) << "###\n#?G\n#>#\n";
+  EXPECT_EQ(flax("mazenamo show " + quote(path("bad.map"))), 33);
+  EXPECT_NE(err_.find("bad.map:2:2: unknown map character '?'"), std::string::npos) << err_;
+}
+
+TEST_F(FlaxMazenamo, GenerateWithoutSolvingResumes) {
+  std::string out = path("set");
+  ASSERT_EQ(flax("mazenamo generate --size 8 --count 3 --seed 11 --out " + quote(out) +
+                 " --no-solve --quiet"),
+            0)
+      << err_;
+  ASSERT_EQ(flax("mazenamo generate --size 8 --count 5 --seed 11 --out " + quote(out) +
+                 " --no-solve"),
+            0)
+      << err_;
+  EXPECT_NE(out_.find("wrote 5 mazes"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("(3 resumed)"), std::string::npos) << out_;
+  EXPECT_NE(err_.find("ETA"), std::string::npos) << err_;
+  EXPECT_EQ(slurp(out + "/generated/domain.pddl"), mazenamo::domain_pddl());
+  for (int i = 0; i < 5; ++i) {
+    mazenamo::Map map = mazenamo::generate({.size = 8}, mazenamo::maze_seed(11, i));
+    std::string name = out + "/generated/mazenamo_" + std::to_string(i);
+    EXPECT_EQ(slurp(name + ".map"), mazenamo::map_to_text(map)) << i;
+    EXPECT_EQ(slurp(name + ".pddl"), mazenamo::write_problem(map, "mazenamo_" + std::to_string(i)));
+  }
+  // Five manifest lines after the two header lines.
+  std::istringstream manifest(slurp(out + "/manifest.tsv"));
+  std::string line;
+  int lines = 0;
+  while (std::getline(manifest, line)) lines += line.empty() || line[0] == '#' ? 0 : 1;
+  EXPECT_EQ(lines, 5);
+  // Another seed in the same directory is refused rather than mixed in.
+  EXPECT_EQ(flax("mazenamo generate --size 8 --count 5 --seed 12 --out " + quote(out) +
+                 " --no-solve"),
+            33);
+}
+
+TEST_F(FlaxMazenamo, GenerateSolvesSortsAndResumes) {
+  std::string out = path("solved");
+  const std::string common = "mazenamo generate --size 7 --seed 5 --jobs 2 --quiet --out " +
+                             quote(out) + " --thresholds 0.002,0.01,0.05 --cap 5 --quota -1,-1,-1,-1";
+  ASSERT_EQ(flax(common + " --count 6"), 0) << err_;
+  ASSERT_EQ(flax(common + " --count 12"), 0) << err_;
+  EXPECT_NE(out_.find("12 mazes decided (6 resumed)"), std::string::npos) << out_;
+  std::istringstream manifest(slurp(out + "/manifest.tsv"));
+  std::string line;
+  int decided = 0, kept = 0;
+  while (std::getline(manifest, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    int index;
+    std::string seed, verdict;
+    double seconds;
+    int length;
+    fields >> index >> seed >> verdict >> seconds >> length;
+    EXPECT_EQ(index, decided) << "verdicts are committed in index order";
+    ++decided;
+    int level = -1;
+    for (int l = 0; l < 4; ++l) {
+      if (verdict == methods::kLevelNames[l]) level = l;
+    }
+    if (level < 0) {
+      EXPECT_TRUE(verdict == "trivial" || verdict == "unsolved" || verdict == "too-hard")
+          << verdict;
+      if (verdict == "trivial") EXPECT_TRUE(length < 5 || length < 0) << line;
+      continue;
+    }
+    ++kept;
+    // The level follows the recorded solve time and the thresholds.
+    const double bounds[3] = {0.002, 0.01, 0.05};
+    int expected = 0;
+    while (expected < 3 && seconds >= bounds[expected]) ++expected;
+    // Four decimals are recorded: allow a boundary case either side.
+    if (seconds != bounds[0] && seconds != bounds[1] && seconds != bounds[2]) {
+      EXPECT_EQ(level, expected) << line;
+    }
+    std::string base = out + "/" + verdict + "/mazenamo_" + std::to_string(index);
+    LiftedTask task = load_task(out + "/" + verdict + "/domain.pddl", base + ".pddl");
+    Plan plan = load_plan(base + ".plan", task);
+    EXPECT_TRUE(validate(task, plan).valid) << base;
+    EXPECT_EQ(static_cast<int>(plan.steps.size()), length);
+    EXPECT_GE(length, 5);  // ceil(0.1 * 49)
+    EXPECT_EQ(mazenamo::load_map(base + ".map"), mazenamo::map_from_task(task));
+  }
+  EXPECT_EQ(decided, 12);
+  EXPECT_GT(kept, 0);
+}
+
+// A decoded PNG file; pixel() is 0xRRGGBB.
+class Png {
+ public:
+  explicit Png(const std::string& file) : surface_(cairo_image_surface_create_from_png(file.c_str())) {}
+  ~Png() { cairo_surface_destroy(surface_); }
+  bool ok() const { return cairo_surface_status(surface_) == CAIRO_STATUS_SUCCESS; }
+  int width() const { return cairo_image_surface_get_width(surface_); }
+  uint32_t pixel(int x, int y) const {
+    const unsigned char* row =
+        cairo_image_surface_get_data(surface_) + y * cairo_image_surface_get_stride(surface_);
+    uint32_t argb;
+    std::memcpy(&argb, row + 4 * x, 4);
+    return argb & 0xffffff;
+  }
+  // The colour at a point of a cell of a 10 x 10 maze drawn at `px` pixels per cell.
+  uint32_t cell(int index, int px, double fx = 0.5, double fy = 0.5) const {
+    return pixel(static_cast<int>((index % 10 + fx) * px), static_cast<int>((index / 10 + fy) * px));
+  }
+
+ private:
+  cairo_surface_t* surface_;
+};
+
+TEST_F(FlaxMazenamo, RenderImagesFramesAndPlayer) {
+  ASSERT_EQ(flax("render " + quote(kTask) + " --out " + quote(path("start.png")) + " --cell 20"),
+            0)
+      << err_;
+  Png start(path("start.png"));
+  ASSERT_TRUE(start.ok());
+  EXPECT_EQ(start.cell(13, 20), mazenamo::colors::kHeavy);
+  EXPECT_EQ(start.cell(26, 20), mazenamo::colors::kLight);
+  EXPECT_EQ(start.cell(31, 20), mazenamo::colors::kGoal);
+  ASSERT_EQ(flax("render " + quote(kTask) + " --plan " + quote(kPlan) + " --out " +
+                 quote(path("end.svg")) + " --frames " + quote(path("frames")) + " --cell 20"),
+            0)
+      << err_;
+  EXPECT_NE(slurp(path("end.svg")).find("<svg"), std::string::npos);
+  EXPECT_TRUE(fs::exists(path("frames/frame_0019.png")));
+  EXPECT_FALSE(fs::exists(path("frames/frame_0020.png")));
+  Png stacked(path("frames/frame_0009.png"));
+  EXPECT_EQ(stacked.cell(17, 20), mazenamo::colors::kLight);
+  EXPECT_EQ(stacked.cell(17, 20, 0.82, 0.82), mazenamo::colors::kHeavy);
+  EXPECT_EQ(stacked.cell(13, 20), mazenamo::colors::kFloor);
+  ASSERT_EQ(flax("render " + quote(kTask) + " --plan " + quote(kPlan) + " --out " +
+                 quote(path("player.html"))),
+            0)
+      << err_;
+  EXPECT_NE(slurp(path("player.html")).find("plan-data"), std::string::npos);
+  // A plan that breaks at its first step is refused with the validator's exit code.
+  std::ofstream(path("bad.plan")) << "(moveforwardwhenup r p11 p1)\n";
+  EXPECT_EQ(flax("render " + quote(kTask) + " --plan " + quote(path("bad.plan")) + " --out " +
+                 quote(path("bad.html"))),
+            1)
+      << err_;
+}
+
+// Headless Chromium opens the player at step 9 (URL #step=9) and screenshots it.
+TEST_F(FlaxMazenamo, PlayerShowsTheMazeInChromium) {
+  if (std::system("command -v chromium >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh installs it)";
+  }
+  ASSERT_EQ(flax("render " + quote(kTask) + " --plan " + quote(kPlan) + " --out " +
+                 quote(path("player.html")) + " --cell 32"),
+            0)
+      << err_;
+  fs::create_directories(dir_ / "profile");
+  std::string shot = path("shot.png");
+  std::string command =
+      "timeout 60 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync "
+      "--hide-scrollbars --force-device-scale-factor=1 --user-data-dir=" +
+      quote(path("profile")) + " --screenshot=" + quote(shot) + " --window-size=400,480 " +
+      quote("file://" + path("player.html") + "#step=9") + " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  Png png(shot);
+  ASSERT_TRUE(png.ok());
+  ASSERT_EQ(png.width(), 400);
+  const int px = 32;
+  EXPECT_EQ(png.cell(0, px), mazenamo::colors::kWall);
+  EXPECT_EQ(png.cell(31, px), mazenamo::colors::kGoal);
+  EXPECT_EQ(png.cell(46, px), mazenamo::colors::kHeavy);
+  EXPECT_EQ(png.cell(58, px), mazenamo::colors::kLight);
+  // Step 9, not step 0: the heavy box left p13 and carries the light box from p26 on p17; the
+  // robot stands on p16.
+  EXPECT_EQ(png.cell(13, px), mazenamo::colors::kFloor);
+  EXPECT_EQ(png.cell(26, px), mazenamo::colors::kFloor);
+  EXPECT_EQ(png.cell(17, px), mazenamo::colors::kLight);
+  EXPECT_EQ(png.cell(17, px, 0.82, 0.82), mazenamo::colors::kHeavy);
+  EXPECT_EQ(png.cell(16, px), mazenamo::colors::kRobot);
+}
+
+}  // namespace

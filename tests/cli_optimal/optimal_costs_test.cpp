@@ -1,0 +1,201 @@
+// A* with LM-cut is optimal: on the IPC tasks of shared/ipc/optimal_costs.tsv, astar-lmcut returns
+// a plan of exactly the listed optimal cost, which the validator accepts at that cost.
+//
+// OptimalCosts/* runs the tasks Fast Downward solved within 2 s (fd_wall_s <= 2.0), each with a
+// generous time and node cap: a timeout fails loudly instead of skipping. At the end a table of
+// our expansions next to Fast Downward's (same heuristic) is printed; a large excess would point
+// to a weak LM-cut.
+//
+// DISABLED_AllIpcTasks/* runs all 99 tasks with FLAX_OPTIMAL_TIME_LIMIT seconds each (default
+// 60) and prints the same table plus the count solved optimally:
+//   test_cli_optimal --gtest_also_run_disabled_tests --gtest_filter='*AllIpcTasks*'
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "flax/ground_task.hpp"
+#include "flax/pddl.hpp"
+#include "flax/plan.hpp"
+#include "flax/search.hpp"
+
+namespace flax {
+namespace {
+
+struct IpcTask {
+  std::string domain_file;
+  std::string problem_file;
+  int64_t optimal_cost = 0;
+  int64_t fd_expansions = 0;
+  double fd_wall_s = 0;
+};
+
+std::string ipc_dir() { return std::string(FLAX_SHARED_DIR) + "/ipc/"; }
+
+std::vector<IpcTask> read_table() {
+  std::vector<IpcTask> tasks;
+  std::ifstream in(ipc_dir() + "optimal_costs.tsv");
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::istringstream fields(line);
+    IpcTask task;
+    fields >> task.domain_file >> task.problem_file >> task.optimal_cost >> task.fd_expansions >>
+        task.fd_wall_s;
+    if (fields) tasks.push_back(task);
+  }
+  return tasks;
+}
+
+std::vector<IpcTask> quick_tasks() {
+  std::vector<IpcTask> quick;
+  for (const IpcTask& task : read_table()) {
+    if (task.fd_wall_s <= 2.0) quick.push_back(task);
+  }
+  return quick;
+}
+
+struct Outcome {
+  std::string name;
+  std::string status;
+  int64_t cost = -1;
+  int64_t optimal = 0;
+  int64_t expansions = 0;
+  int64_t fd_expansions = 0;
+  double seconds = 0;
+  bool optimal_and_valid = false;
+};
+
+std::vector<Outcome>& outcomes() {
+  static std::vector<Outcome> list;
+  return list;
+}
+
+std::string task_name(const IpcTask& task) {
+  std::string name = task.problem_file;
+  if (name.size() > 5 && name.ends_with(".pddl")) name.resize(name.size() - 5);
+  return name;
+}
+
+// Grounds and solves one task, checking status, cost and the validator; records the outcome.
+void solve_optimally(const IpcTask& entry, double time_limit_s, int64_t node_limit) {
+  Outcome outcome;
+  outcome.name = task_name(entry);
+  outcome.optimal = entry.optimal_cost;
+  outcome.fd_expansions = entry.fd_expansions;
+  auto start = std::chrono::steady_clock::now();
+  auto finish = [&](const std::string& status) {
+    outcome.status = status;
+    outcome.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    outcomes().push_back(outcome);
+  };
+
+  LiftedTask task = load_task(ipc_dir() + entry.domain_file, ipc_dir() + entry.problem_file);
+  Deadline deadline = Deadline::in_seconds(time_limit_s);
+  GroundingResult grounded = ground(task, deadline);
+  if (grounded.status != GroundingStatus::kOk) {
+    finish(grounded.status == GroundingStatus::kTimeLimit ? "ground-timeout" : "ground-unsolvable");
+    FAIL() << outcome.name << ": grounding did not succeed: " << grounded.reason;
+  }
+
+  SearchOptions options;
+  options.engine = "astar-lmcut";
+  options.deadline = deadline;
+  options.node_limit = node_limit;
+  SearchResult result = run_search(grounded.task, options);
+  outcome.expansions = result.stats.expansions;
+  if (result.status != SearchStatus::kSolved) {
+    finish(to_string(result.status));
+    FAIL() << outcome.name << ": astar-lmcut ended with " << to_string(result.status) << " after "
+           << result.stats.expansions << " expansions (FD: " << entry.fd_expansions
+           << "); the cap is " << time_limit_s << " s / " << node_limit << " nodes";
+  }
+  outcome.cost = result.plan_cost;
+
+  Plan plan;
+  for (int32_t op : result.plan) {
+    const GroundOperator& ground_op = grounded.task.operators.at(op);
+    plan.steps.push_back(PlanStep{ground_op.action, ground_op.args});
+  }
+  ValidationResult validation = validate(task, plan);
+  outcome.optimal_and_valid = validation.valid && validation.cost == entry.optimal_cost &&
+                              result.plan_cost == entry.optimal_cost;
+  finish(outcome.optimal_and_valid ? "optimal" : "wrong");
+  EXPECT_TRUE(validation.valid) << outcome.name << ": " << validation.message;
+  EXPECT_EQ(result.plan_cost, entry.optimal_cost) << outcome.name;
+  EXPECT_EQ(validation.cost, entry.optimal_cost) << outcome.name;
+}
+
+void print_table() {
+  if (outcomes().empty()) return;
+  int optimal = 0;
+  int64_t ours = 0, theirs = 0;
+  double seconds = 0;
+  std::printf("\n%-52s %-12s %6s %6s %10s %10s %7s %8s\n", "task", "status", "cost", "opt",
+              "expanded", "fd_expand", "ratio", "seconds");
+  for (const Outcome& o : outcomes()) {
+    double ratio = o.fd_expansions > 0 ? static_cast<double>(o.expansions) / o.fd_expansions : 0;
+    std::printf("%-52s %-12s %6lld %6lld %10lld %10lld %7.2f %8.2f\n", o.name.c_str(),
+                o.status.c_str(), static_cast<long long>(o.cost),
+                static_cast<long long>(o.optimal), static_cast<long long>(o.expansions),
+                static_cast<long long>(o.fd_expansions), ratio, o.seconds);
+    if (o.optimal_and_valid) {
+      ++optimal;
+      ours += o.expansions;
+      theirs += o.fd_expansions;
+    }
+    seconds += o.seconds;
+  }
+  std::printf("solved optimally: %d of %zu; expansions on those: ours %lld, FD %lld; %.1f s\n",
+              optimal, outcomes().size(), static_cast<long long>(ours),
+              static_cast<long long>(theirs), seconds);
+  outcomes().clear();
+}
+
+class OptimalCosts : public ::testing::TestWithParam<IpcTask> {
+ public:
+  static void TearDownTestSuite() { print_table(); }
+};
+
+TEST_P(OptimalCosts, AstarLmcutFindsOptimalPlan) {
+  solve_optimally(GetParam(), /*time_limit_s=*/30.0, /*node_limit=*/2'000'000);
+}
+
+class AllIpcTasks : public ::testing::TestWithParam<IpcTask> {
+ public:
+  static void TearDownTestSuite() { print_table(); }
+};
+
+TEST_P(AllIpcTasks, AstarLmcutFindsOptimalPlan) {
+  double limit = 60.0;
+  if (const char* text = std::getenv("FLAX_OPTIMAL_TIME_LIMIT")) limit = std::atof(text);
+  solve_optimally(GetParam(), limit, /*node_limit=*/0);
+}
+
+std::string param_name(const ::testing::TestParamInfo<IpcTask>& info) {
+  std::string name = task_name(info.param);
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Ipc, OptimalCosts, ::testing::ValuesIn(quick_tasks()), param_name);
+INSTANTIATE_TEST_SUITE_P(DISABLED_Ipc, AllIpcTasks, ::testing::ValuesIn(read_table()),
+                         param_name);
+
+TEST(OptimalCostsTable, HasTheListedTasks) {
+  EXPECT_EQ(read_table().size(), 99U);
+  EXPECT_GE(quick_tasks().size(), 70U);
+}
+
+}  // namespace
+}  // namespace flax

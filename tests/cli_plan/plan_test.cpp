@@ -1,0 +1,223 @@
+// End-to-end planning: parse, ground, search, validate, on IPC and MazeNamo tasks, and the
+// `flax plan` command's output, statistics and exit codes.
+//
+// IpcEasy/*: the tasks of shared/ipc/optimal_costs.tsv on which Fast Downward's A* expanded at
+// most kEasyExpansions states. astar-blind must return exactly the listed optimal cost;
+// lama-first and gbfs-ff must return plans the validator accepts.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "flax/ground_task.hpp"
+#include "flax/pddl.hpp"
+#include "flax/plan.hpp"
+#include "flax/search.hpp"
+
+namespace flax {
+namespace {
+
+constexpr int64_t kEasyExpansions = 300;
+
+struct IpcTask {
+  std::string domain_file, problem_file;
+  int64_t optimal_cost = 0, fd_expansions = 0;
+  double fd_wall_s = 0;
+};
+
+std::string shared(const std::string& rest) { return std::string(FLAX_SHARED_DIR) + "/" + rest; }
+
+std::vector<IpcTask> easy_ipc_tasks() {
+  std::vector<IpcTask> tasks;
+  std::ifstream in(shared("ipc/optimal_costs.tsv"));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    IpcTask t;
+    fields >> t.domain_file >> t.problem_file >> t.optimal_cost >> t.fd_expansions >> t.fd_wall_s;
+    if (fields && t.fd_expansions <= kEasyExpansions) tasks.push_back(t);
+  }
+  return tasks;
+}
+
+std::string test_name(const ::testing::TestParamInfo<IpcTask>& info) {
+  std::string name = info.param.problem_file;
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+}
+
+class IpcEasy : public ::testing::TestWithParam<IpcTask> {};
+
+Plan to_plan(const GroundTask& task, const std::vector<int32_t>& ops) {
+  Plan plan;
+  for (int32_t op : ops) plan.steps.push_back({task.operators[op].action, task.operators[op].args});
+  return plan;
+}
+
+TEST_P(IpcEasy, BlindIsOptimalAndSatisficingPlansValidate) {
+  const IpcTask& t = GetParam();
+  const LiftedTask lifted = load_task(shared("ipc/" + t.domain_file), shared("ipc/" + t.problem_file));
+  GroundingResult grounding = ground(lifted);
+  ASSERT_EQ(grounding.status, GroundingStatus::kOk);
+  for (const char* engine : {"astar-blind", "lama-first", "gbfs-ff"}) {
+    SearchOptions options;
+    options.engine = engine;
+    options.deadline = Deadline::in_seconds(20);
+    const SearchResult result = run_search(grounding.task, options);
+    ASSERT_EQ(result.status, SearchStatus::kSolved) << engine << ": " << to_string(result.status);
+    const ValidationResult validation = validate(lifted, to_plan(grounding.task, result.plan));
+    ASSERT_TRUE(validation.valid) << engine << ": " << validation.message;
+    EXPECT_EQ(validation.cost, result.plan_cost) << engine;
+    if (std::string(engine) == "astar-blind") {
+      EXPECT_EQ(result.plan_cost, t.optimal_cost);
+    } else {
+      EXPECT_GE(result.plan_cost, t.optimal_cost) << engine;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, IpcEasy, ::testing::ValuesIn(easy_ipc_tasks()), test_name);
+
+TEST(MazeNamo, LamaFirstSolvesEasyTaskWithValidPlan) {
+  const LiftedTask lifted =
+      load_task(shared("reference/domains/mazenamo.pddl"),
+                shared("reference/mazenamo/10x10_easy/mazenamo_problem_0.pddl"));
+  GroundingResult grounding = ground(lifted);
+  ASSERT_EQ(grounding.status, GroundingStatus::kOk);
+  for (const char* engine : {"lama-first", "gbfs-ff"}) {
+    SearchOptions options;
+    options.engine = engine;
+    options.deadline = Deadline::in_seconds(30);
+    const SearchResult result = run_search(grounding.task, options);
+    ASSERT_EQ(result.status, SearchStatus::kSolved) << engine;
+    const ValidationResult validation = validate(lifted, to_plan(grounding.task, result.plan));
+    EXPECT_TRUE(validation.valid) << engine << ": " << validation.message;
+    // Same input, same plan.
+    EXPECT_EQ(run_search(grounding.task, options).plan, result.plan) << engine;
+  }
+}
+
+// --- the command ---
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+};
+
+CommandResult run_flax(const std::string& arguments) {
+  const std::string command = std::string(FLAX_BINARY) + " " + arguments + " 2>/dev/null";
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+class PlanCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(FLAX_BINARY)) GTEST_SKIP() << "flax binary not built";
+    dir_ = std::filesystem::temp_directory_path() /
+           ("flax_plan_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir_, ignored);
+  }
+  std::string write(const std::string& name, const std::string& text) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::filesystem::path dir_;
+};
+
+// A one-way corridor: the goal is reachable only in one direction.
+const char* kCorridorDomain = R"(
+(define (domain corridor)
+  (:requirements :strips :typing)
+  (:types cell)
+  (:predicates (at ?c - cell) (next ?a ?b - cell))
+  (:action step :parameters (?a ?b - cell)
+    :precondition (and (at ?a) (next ?a ?b))
+    :effect (and (at ?b) (not (at ?a)))))
+)";
+
+std::string corridor_problem(const std::string& start, const std::string& goal) {
+  return "(define (problem p) (:domain corridor) (:objects c0 c1 c2 c3 - cell)\n"
+         " (:init (at " + start + ") (next c0 c1) (next c1 c2) (next c2 c3))\n"
+         " (:goal (at " + goal + ")))\n";
+}
+
+TEST_F(PlanCommand, PrintsValidatedPlanAndStatistics) {
+  const std::string domain = write("d.pddl", kCorridorDomain);
+  const std::string problem = write("p.pddl", corridor_problem("c0", "c3"));
+  for (const char* engine : {"lama-first", "gbfs-ff", "astar-blind", "astar-hmax", "astar-lmcut"}) {
+    const CommandResult r = run_flax("plan " + domain + " " + problem + " --search " + engine +
+                                     " --stats-json " + path("s.json"));
+    ASSERT_EQ(r.exit_code, 0) << engine;
+    EXPECT_NE(r.out.find("(step c0 c1)\n(step c1 c2)\n(step c2 c3)\n"), std::string::npos)
+        << r.out;
+    nlohmann::json stats = nlohmann::json::parse(std::ifstream(path("s.json")));
+    EXPECT_EQ(stats["status"], "solved");
+    EXPECT_EQ(stats["exit_code"], 0);
+    EXPECT_EQ(stats["search"], engine);
+    EXPECT_EQ(stats["plan_length"], 3);
+    EXPECT_EQ(stats["plan_cost"], 3);
+    EXPECT_EQ(stats["plan_valid"], true);
+    EXPECT_EQ(stats["method"], "pure");
+    EXPECT_TRUE(stats["time_limit"].is_null());
+    EXPECT_GT(stats["peak_memory_kb"].get<int64_t>(), 0);
+    EXPECT_EQ(stats["steps"].size(), 1u);
+    EXPECT_EQ(stats["grounding"]["operators"], 3);
+    EXPECT_GE(stats["search_stats"]["expansions"].get<int64_t>(), 1);
+  }
+  // --plan-file: the plan goes there, not to stdout; the validator agrees.
+  const CommandResult r = run_flax("plan " + domain + " " + problem + " --quiet --plan-file " +
+                                   path("plan.txt"));
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(run_flax("validate " + domain + " " + problem + " " + path("plan.txt")).exit_code, 0);
+}
+
+TEST_F(PlanCommand, ExitCodes) {
+  const std::string domain = write("d.pddl", kCorridorDomain);
+  // The goal lies behind the start: grounding proves it unreachable.
+  const std::string backwards = write("b.pddl", corridor_problem("c2", "c0"));
+  CommandResult r = run_flax("plan " + domain + " " + backwards + " --stats-json " + path("s.json"));
+  EXPECT_EQ(r.exit_code, 11);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(path("s.json")))["status"], "unsolvable");
+
+  const std::string problem = write("p.pddl", corridor_problem("c0", "c3"));
+  EXPECT_EQ(run_flax("plan " + domain + " " + problem + " --search astar-magic").exit_code, 2);
+  EXPECT_EQ(run_flax("plan " + domain + " " + problem + " --node-limit 1 --search astar-blind")
+                .exit_code,
+            12);
+  const std::string broken = write("broken.pddl", "(define (problem p) (:domain corridor)");
+  r = run_flax("plan " + domain + " " + broken + " --stats-json " + path("e.json"));
+  EXPECT_EQ(r.exit_code, 33);
+  nlohmann::json stats = nlohmann::json::parse(std::ifstream(path("e.json")));
+  EXPECT_EQ(stats["status"], "error");
+  EXPECT_EQ(stats["exit_code"], 33);
+}
+
+}  // namespace
+}  // namespace flax

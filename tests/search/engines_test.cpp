@@ -1,0 +1,233 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "flax/errors.hpp"
+#include "flax/search.hpp"
+#include "search/engines.hpp"
+#include "search/heuristic.hpp"
+#include "toy_tasks.hpp"
+
+namespace flax::search {
+namespace {
+
+using testing::plan_is_valid;
+
+// Engines runnable without landmark heuristics, each given fresh heuristics per run.
+enum class Kind { kLazyFF, kEagerFF, kAstarBlind, kAstarHmax, kAstarHadd };
+
+SearchResult run(Kind kind, const GroundTask& task, const Limits& limits = {}) {
+  switch (kind) {
+    case Kind::kLazyFF:
+    case Kind::kEagerFF: {
+      auto ff = make_hff(task);
+      GreedyConfig config;
+      config.heuristics = {ff.get()};
+      return kind == Kind::kLazyFF ? lazy_greedy_search(task, config, limits)
+                                   : eager_greedy_search(task, config, limits);
+    }
+    case Kind::kAstarBlind: return astar_search(task, *make_blind(task), limits);
+    case Kind::kAstarHmax: return astar_search(task, *make_hmax(task), limits);
+    case Kind::kAstarHadd: return astar_search(task, *make_hadd(task), limits);
+  }
+  return {};
+}
+
+const Kind kAllKinds[] = {Kind::kLazyFF, Kind::kEagerFF, Kind::kAstarBlind, Kind::kAstarHmax,
+                          Kind::kAstarHadd};
+
+TEST(Engines, SolveKeyDoorWithValidPlans) {
+  GroundTask task = testing::key_door_task();
+  for (Kind kind : kAllKinds) {
+    SearchResult result = run(kind, task);
+    ASSERT_EQ(result.status, SearchStatus::kSolved) << static_cast<int>(kind);
+    int64_t cost = 0;
+    EXPECT_TRUE(plan_is_valid(task, result.plan, &cost));
+    EXPECT_EQ(cost, result.plan_cost);
+    EXPECT_EQ(cost, 4);  // the only sensible plan here is also the optimal one
+    EXPECT_GT(result.stats.expansions, 0);
+    EXPECT_GT(result.stats.evaluations, 0);
+    EXPECT_EQ(result.stats.state_bytes, 8);
+  }
+}
+
+TEST(Engines, InitialStateGoalGivesEmptyPlan) {
+  GroundTask task = testing::line_task(3);
+  task.goal = {{0, 0}};
+  for (Kind kind : kAllKinds) {
+    SearchResult result = run(kind, task);
+    ASSERT_EQ(result.status, SearchStatus::kSolved);
+    EXPECT_TRUE(result.plan.empty());
+  }
+}
+
+TEST(Engines, OptimalEnginesAgreeOnCostsOnRandomSwitchTasks) {
+  for (uint32_t seed = 1; seed <= 6; ++seed) {
+    GroundTask task = testing::switches_task(4, 3, 4, seed);
+    SearchResult blind = run(Kind::kAstarBlind, task);
+    SearchResult hmax = run(Kind::kAstarHmax, task);
+    ASSERT_EQ(blind.status, SearchStatus::kSolved);
+    ASSERT_EQ(hmax.status, SearchStatus::kSolved);
+    EXPECT_TRUE(plan_is_valid(task, blind.plan));
+    EXPECT_TRUE(plan_is_valid(task, hmax.plan));
+    EXPECT_EQ(blind.plan_cost, hmax.plan_cost) << "seed " << seed;
+    // h^max is informative here: it must not expand more than blind search.
+    EXPECT_LE(hmax.stats.expansions, blind.stats.expansions);
+    for (Kind kind : {Kind::kLazyFF, Kind::kEagerFF, Kind::kAstarHadd}) {
+      SearchResult r = run(kind, task);
+      ASSERT_EQ(r.status, SearchStatus::kSolved);
+      int64_t cost = 0;
+      EXPECT_TRUE(plan_is_valid(task, r.plan, &cost));
+      EXPECT_GE(cost, blind.plan_cost);
+    }
+  }
+}
+
+TEST(Engines, AstarIsOptimalWithActionCosts) {
+  // Two routes to the goal: three cheap steps (cost 3) or one expensive step (cost 10).
+  GroundTask task;
+  task.variables = {testing::variable(5)};
+  testing::add_op(task, {{0, 0}}, {{0, 4}}, 10);
+  testing::add_op(task, {{0, 0}}, {{0, 1}}, 1);
+  testing::add_op(task, {{0, 1}}, {{0, 2}}, 1);
+  testing::add_op(task, {{0, 2}}, {{0, 4}}, 1);
+  task.initial_state = {0};
+  task.goal = {{0, 4}};
+  for (Kind kind : {Kind::kAstarBlind, Kind::kAstarHmax}) {
+    SearchResult result = run(kind, task);
+    ASSERT_EQ(result.status, SearchStatus::kSolved);
+    EXPECT_EQ(result.plan_cost, 3);
+    EXPECT_EQ(result.plan, (std::vector<int32_t>{1, 2, 3}));
+  }
+}
+
+TEST(Engines, AstarReopensStatesReachedMoreCheaply) {
+  // h^add is inadmissible; with it A* first closes s2 via the expensive edge. Reopening must
+  // still let the cheaper path through and the plan must be valid.
+  GroundTask task;
+  task.variables = {testing::variable(4), testing::variable(2), testing::variable(2)};
+  testing::add_op(task, {{0, 0}}, {{0, 2}}, 5);
+  testing::add_op(task, {{0, 0}}, {{0, 1}}, 1);
+  testing::add_op(task, {{0, 1}}, {{0, 2}}, 1);
+  testing::add_op(task, {{0, 2}}, {{0, 3}}, 1);
+  task.initial_state = {0, 0, 0};
+  task.goal = {{0, 3}};
+  SearchResult result = run(Kind::kAstarHmax, task);
+  ASSERT_EQ(result.status, SearchStatus::kSolved);
+  EXPECT_EQ(result.plan_cost, 3);
+  SearchResult hadd = run(Kind::kAstarHadd, task);
+  ASSERT_EQ(hadd.status, SearchStatus::kSolved);
+  EXPECT_TRUE(plan_is_valid(task, hadd.plan));
+}
+
+TEST(Engines, ProveUnsolvable) {
+  for (GroundTask task : {testing::trap_task(0), testing::trap_task(3),
+                          testing::relaxed_unsolvable_task()}) {
+    for (Kind kind : kAllKinds) {
+      SearchResult result = run(kind, task);
+      EXPECT_EQ(result.status, SearchStatus::kUnsolvable) << static_cast<int>(kind);
+      EXPECT_TRUE(result.plan.empty());
+    }
+  }
+}
+
+TEST(Engines, UnsolvableTrapExploresWholeReachableSpace) {
+  // Reachable states: a in {0,1}, b only after a = 1, toggles free: 3 * 2^4.
+  GroundTask task = testing::trap_task(4);
+  SearchResult result = run(Kind::kAstarBlind, task);
+  EXPECT_EQ(result.status, SearchStatus::kUnsolvable);
+  EXPECT_EQ(result.stats.registered_states, 3 * 16);
+  EXPECT_EQ(result.stats.expansions, 3 * 16);
+}
+
+TEST(Engines, NodeLimitHonoured) {
+  GroundTask task = testing::trap_task(12);
+  Limits limits;
+  limits.node_limit = 100;
+  for (Kind kind : kAllKinds) {
+    SearchResult result = run(kind, task, limits);
+    EXPECT_EQ(result.status, SearchStatus::kNodeLimit);
+    EXPECT_LE(result.stats.expansions, 101);
+  }
+}
+
+TEST(Engines, TimeLimitHonoured) {
+  GroundTask task = testing::trap_task(22);  // 3 * 4M states: far more than 50 ms of search
+  for (Kind kind : {Kind::kLazyFF, Kind::kAstarBlind}) {
+    Limits limits;
+    limits.deadline = Deadline::in_seconds(0.05);
+    const auto start = std::chrono::steady_clock::now();
+    SearchResult result = run(kind, task, limits);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(result.status, SearchStatus::kTimeLimit);
+    EXPECT_LT(seconds, 1.0);  // generous for sanitizer builds; overshoot is milliseconds
+  }
+  Limits expired;
+  expired.deadline = Deadline::in_seconds(0);
+  EXPECT_EQ(run(Kind::kEagerFF, task, expired).status, SearchStatus::kTimeLimit);
+}
+
+TEST(Engines, MemoryLimitHonoured) {
+  GroundTask task = testing::trap_task(22);
+  Limits limits;
+  limits.memory_limit_mb = 1;  // below any process's resident size
+  SearchResult result = run(Kind::kAstarBlind, task, limits);
+  EXPECT_EQ(result.status, SearchStatus::kMemoryLimit);
+}
+
+TEST(Engines, Deterministic) {
+  GroundTask task = testing::switches_task(6, 5, 6, 99);
+  for (Kind kind : kAllKinds) {
+    SearchResult a = run(kind, task);
+    SearchResult b = run(kind, task);
+    ASSERT_EQ(a.status, SearchStatus::kSolved);
+    EXPECT_EQ(a.plan, b.plan);
+    EXPECT_EQ(a.stats.expansions, b.stats.expansions);
+    EXPECT_EQ(a.stats.generated, b.stats.generated);
+  }
+}
+
+TEST(RunSearch, LamaFirstSolvesProvesAndIsDeterministic) {
+  SearchOptions options;  // lama-first is the default
+  for (uint32_t seed = 1; seed <= 4; ++seed) {
+    GroundTask task = testing::switches_task(6, 5, 6, seed);
+    SearchResult a = run_search(task, options);
+    SearchResult b = run_search(task, options);
+    ASSERT_EQ(a.status, SearchStatus::kSolved);
+    int64_t cost = 0;
+    EXPECT_TRUE(plan_is_valid(task, a.plan, &cost));
+    EXPECT_EQ(cost, a.plan_cost);
+    EXPECT_EQ(a.plan, b.plan);
+    EXPECT_EQ(a.stats.expansions, b.stats.expansions);
+  }
+  EXPECT_EQ(run_search(testing::trap_task(3), options).status, SearchStatus::kUnsolvable);
+  SearchOptions limited;
+  limited.node_limit = 50;
+  EXPECT_EQ(run_search(testing::trap_task(12), limited).status, SearchStatus::kNodeLimit);
+}
+
+TEST(RunSearch, DispatchesAndRejectsUnknownEngines) {
+  GroundTask task = testing::key_door_task();
+  for (const char* engine : {"lama-first", "gbfs-ff", "astar-blind", "astar-hmax", "astar-lmcut"}) {
+    SearchOptions options;
+    options.engine = engine;
+    SearchResult result = run_search(task, options);
+    ASSERT_EQ(result.status, SearchStatus::kSolved) << engine;
+    EXPECT_TRUE(plan_is_valid(task, result.plan)) << engine;
+  }
+  SearchOptions bad;
+  bad.engine = "astar-magic";
+  try {
+    run_search(task, bad);
+    FAIL() << "expected a usage error";
+  } catch (const FlaxError& e) {
+    EXPECT_EQ(e.code(), ExitCode::kUsage);
+    EXPECT_NE(std::string(e.what()).find("astar-magic"), std::string::npos);
+  }
+  EXPECT_EQ(search_engines().size(), 5u);
+  EXPECT_STREQ(to_string(SearchStatus::kTimeLimit), "time-limit");
+}
+
+}  // namespace
+}  // namespace flax::search

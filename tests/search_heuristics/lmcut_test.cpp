@@ -1,0 +1,129 @@
+// LM-cut: exact values on tasks small enough to work out by hand, admissibility against an
+// explicit-state Dijkstra on random tasks.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "search/heuristic.hpp"
+#include "search_heuristics/task_builders.hpp"
+
+namespace flax::search {
+namespace {
+
+using namespace heuristics_testing;
+
+int64_t lmcut_value(const GroundTask& task, const State& state) {
+  auto h = make_lmcut(task);
+  return h->evaluate(state, 0, nullptr);
+}
+
+TEST(LmCut, ChainIsExact) {
+  // x: 0 -> 1 -> 2 -> 3 with costs 2, 3, 4.
+  GroundTask task = make_task({4});
+  add_op(task, {{0, 0}}, {{0, 1}}, 2);
+  add_op(task, {{0, 1}}, {{0, 2}}, 3);
+  add_op(task, {{0, 2}}, {{0, 3}}, 4);
+  task.goal = {{0, 3}};
+  EXPECT_EQ(lmcut_value(task, {0}), 9);
+  EXPECT_EQ(lmcut_value(task, {2}), 4);
+  EXPECT_EQ(lmcut_value(task, {3}), 0);
+}
+
+TEST(LmCut, SharedOperatorCountsOnce) {
+  // Goal {a, b}: op0 adds a (3), op1 adds b (4), op2 adds both (5). h* = 5; h^max = 4.
+  // Cut 1 = {op1, op2} (4); then a is cheapest by op2 (1): cut 2 = {op0, op2} (1). h = 5.
+  GroundTask task = make_task({2, 2});
+  add_op(task, {}, {{0, 1}}, 3);
+  add_op(task, {}, {{1, 1}}, 4);
+  add_op(task, {}, {{0, 1}, {1, 1}}, 5);
+  task.goal = {{0, 1}, {1, 1}};
+  EXPECT_EQ(lmcut_value(task, {0, 0}), 5);
+  EXPECT_EQ(optimal_cost(task, {0, 0}), 5);
+}
+
+TEST(LmCut, IndependentGoalsAdd) {
+  // Three goals with their own achievers of costs 1, 2, 3: h^max = 3, LM-cut = h* = 6.
+  GroundTask task = make_task({2, 2, 2});
+  add_op(task, {}, {{0, 1}}, 1);
+  add_op(task, {}, {{1, 1}}, 2);
+  add_op(task, {}, {{2, 1}}, 3);
+  task.goal = {{0, 1}, {1, 1}, {2, 1}};
+  EXPECT_EQ(lmcut_value(task, {0, 0, 0}), 6);
+}
+
+TEST(LmCut, KeyAndDoor) {
+  // Robot at {A, B, C}, key {floor, held}, door {closed, open}; goal robot at C.
+  GroundTask task = make_task({3, 2, 2});
+  add_op(task, {{0, 0}, {1, 0}}, {{1, 1}});
+  add_op(task, {{0, 0}}, {{0, 1}});
+  add_op(task, {{0, 1}}, {{0, 0}});
+  add_op(task, {{0, 1}, {1, 1}, {2, 0}}, {{2, 1}});
+  add_op(task, {{0, 1}, {2, 1}}, {{0, 2}});
+  add_op(task, {{0, 2}}, {{0, 1}});
+  task.goal = {{0, 2}};
+  EXPECT_EQ(optimal_cost(task, {0, 0, 0}), 4);
+  EXPECT_EQ(lmcut_value(task, {0, 0, 0}), 4);
+  EXPECT_EQ(lmcut_value(task, {1, 1, 0}), 2);
+}
+
+TEST(LmCut, ZeroCostOperatorsAndDeadEnds) {
+  GroundTask task = make_task({3, 2});
+  add_op(task, {{0, 0}}, {{0, 1}}, 0);
+  add_op(task, {{0, 1}, {1, 1}}, {{0, 2}}, 7);
+  task.goal = {{0, 2}};
+  // y = 1 can never be achieved: dead end unless it already holds.
+  EXPECT_EQ(lmcut_value(task, {0, 0}), kDeadEnd);
+  EXPECT_EQ(lmcut_value(task, {0, 1}), 7);
+  EXPECT_EQ(lmcut_value(task, {2, 0}), 0);
+}
+
+TEST(LmCut, EmptyGoalIsZero) {
+  GroundTask task = make_task({2});
+  add_op(task, {}, {{0, 1}});
+  EXPECT_EQ(lmcut_value(task, {0}), 0);
+}
+
+TEST(LmCut, ReusedHeuristicGivesSameValues) {
+  // The per-evaluation arrays must be reset: evaluate a sequence of states twice.
+  std::mt19937 rng(7);
+  GroundTask task = random_task(rng, 5, 14, false);
+  auto h = make_lmcut(task);
+  std::vector<State> states = reachable_states(task);
+  std::vector<int64_t> first;
+  for (const State& s : states) first.push_back(h->evaluate(s, 0, nullptr));
+  for (size_t i = states.size(); i-- > 0;) EXPECT_EQ(h->evaluate(states[i], 0, nullptr), first[i]);
+}
+
+TEST(LmCut, AdmissibleOnRandomTasks) {
+  std::mt19937 rng(2024);
+  int exact = 0, checked = 0, dead_ends = 0;
+  for (int round = 0; round < 150; ++round) {
+    bool unit = round % 3 == 0;
+    GroundTask task = random_task(rng, 3 + round % 3, 6 + round % 9, unit);
+    auto h = make_lmcut(task);
+    for (const State& s : reachable_states(task)) {
+      int64_t value = h->evaluate(s, 0, nullptr);
+      int64_t star = optimal_cost(task, s);
+      ++checked;
+      if (value == kDeadEnd) {
+        EXPECT_EQ(star, kUnreachable) << "round " << round << ": LM-cut dead end on solvable state";
+        ++dead_ends;
+        continue;
+      }
+      ASSERT_GE(value, 0);
+      if (star == kUnreachable) continue;
+      EXPECT_LE(value, star) << "round " << round << ": LM-cut inadmissible";
+      if (value == star) ++exact;
+      if (is_goal(task, s)) {
+        EXPECT_EQ(value, 0);
+      }
+    }
+  }
+  // The random tasks are easy enough that LM-cut is mostly exact; a collapse to h = 0 (e.g. a
+  // broken cut) would show here.
+  EXPECT_GT(exact, checked / 2) << exact << " exact of " << checked;
+  EXPECT_GT(dead_ends, 0);
+}
+
+}  // namespace
+}  // namespace flax::search
