@@ -1,6 +1,7 @@
 // Grounding speed: a 10x10 expert MazeNamo task of the reference suite, the largest 10x10 hard
-// task, and a synthetic 15x15 MazeNamo task generated here in the reference problems' format.
-// Parsing is outside the timed loop. Run with --benchmark_repetitions=5 for medians.
+// task, data/examples' 15x15 task, and a synthetic 15x15 MazeNamo task generated here in the
+// reference problems' format. Parsing is outside the timed loop. Run with --benchmark_repetitions=5
+// for medians.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -38,7 +39,8 @@ std::string synthetic_mazenamo(int n, uint32_t seed) {
   std::shuffle(free_cells.begin(), free_cells.end(), rng);
   const int start = free_cells.at(0), goal = free_cells.at(1);
   std::ostringstream out;
-  out << "(define (problem mazenamo_problem)\n    (:domain mazenamo)\n    (:objects\n\t\tr - robot\n";
+  out << "(define (problem mazenamo_problem)\n    (:domain mazenamo)\n    (:objects\n\t\tr - "
+         "robot\n";
   for (int k = 0; k < n * n; ++k) {
     out << "\t\tp" << k << " - pos\n";
     if (cells[k] != kFree) out << "\t\to" << k + 1 << " - obstacle\n";
@@ -96,6 +98,20 @@ void BM_Ground10x10Hard8(benchmark::State& state) {
   run(state, flax::parse_problem(flax::read_file(path), path, mazenamo_domain()));
 }
 BENCHMARK(BM_Ground10x10Hard8)->Unit(benchmark::kMillisecond);
+
+// The 15x15 example task that ships in data/examples (written by the mazenamo room).
+void BM_Ground15x15Example(benchmark::State& state) {
+  const std::string path = std::string(FLAX_SOURCE_DIR) + "/data/examples/mazenamo_15x15.pddl";
+  flax::LiftedTask task;
+  try {
+    task = flax::parse_problem(flax::read_file(path), path, mazenamo_domain());
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  run(state, task);
+}
+BENCHMARK(BM_Ground15x15Example)->Unit(benchmark::kMillisecond);
 
 void BM_Ground15x15Synthetic(benchmark::State& state) {
   const std::string text = synthetic_mazenamo(15, static_cast<uint32_t>(state.range(0)));

@@ -7,9 +7,9 @@ bash scripts/install-deps.sh
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build/release -j "$(nproc)" --target flax
 echo
-echo "== flax plan on the bundled example (data/examples/maze_10x10.pddl)"
-build/release/flax plan data/domains/mazenamo.pddl data/examples/maze_10x10.pddl \
+echo "== flax plan on the bundled example (data/examples/mazenamo_10x10.pddl)"
+build/release/flax plan data/domains/mazenamo.pddl data/examples/mazenamo_10x10.pddl \
   --plan-file build/example.plan
 echo
 echo "== flax validate: the plan against the full task"
-build/release/flax validate data/domains/mazenamo.pddl data/examples/maze_10x10.pddl build/example.plan
+build/release/flax validate data/domains/mazenamo.pddl data/examples/mazenamo_10x10.pddl build/example.plan

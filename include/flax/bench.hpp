@@ -256,7 +256,7 @@ struct SuiteTable {
 
 struct Report {
   std::vector<std::string> methods;  // pure, ploi, ploi+comp, ploi+relax, flax, then others
-  std::vector<SuiteTable> suites;    // natural order of suite names
+  std::vector<SuiteTable> suites;    // in order of first appearance in the rows
   std::map<std::string, Cell> average;  // SR and WPT% averaged over suites (per seed first)
   std::optional<Gain> average_gain;
   int64_t rows = 0;

@@ -38,20 +38,20 @@ struct GroundVariable {
 };
 
 struct GroundOperator {
-  ActionId action = 0;               // the lifted schema
-  std::vector<ObjectId> args;        // its arguments, one per parameter
+  ActionId action = 0;                  // the lifted schema
+  std::vector<ObjectId> args;           // its arguments, one per parameter
   std::vector<FactPair> preconditions;  // sorted by var, one per var
   std::vector<FactPair> effects;        // sorted by var, one per var
   int64_t cost = 1;
 };
 
 struct GroundTask {
-  std::vector<GroundAtom> atoms;          // the reachable, non-static atoms
+  std::vector<GroundAtom> atoms;  // the reachable, non-static atoms
   std::vector<GroundVariable> variables;
   std::vector<GroundOperator> operators;
-  std::vector<int32_t> initial_state;     // one value per variable
-  std::vector<FactPair> goal;             // sorted by var
-  bool unit_cost = true;                  // every operator costs 1
+  std::vector<int32_t> initial_state;  // one value per variable
+  std::vector<FactPair> goal;          // sorted by var
+  bool unit_cost = true;               // every operator costs 1
   // Per atom (same index as `atoms`): the fact that represents it.
   std::vector<FactPair> atom_facts;
   // Proven mutex groups (at most one fact of each is true in every reachable state), each sorted;
@@ -63,12 +63,14 @@ struct GroundTask {
 };
 
 struct GroundingStats {
-  int64_t reachable_atoms = 0;
-  int64_t static_atoms = 0;
+  int64_t reachable_atoms = 0;  // atoms of the GroundTask (reachable, not static)
+  int64_t static_atoms = 0;     // initial atoms of static predicates, plus fluent atoms proven
+                                // always true (true initially, deleted by no reachable operator)
   int64_t operators = 0;
   int64_t variables = 0;
-  int64_t mutex_groups = 0;     // variables with more than two values
-  int64_t state_bytes = 0;      // bytes per packed state
+  int64_t mutex_groups = 0;  // variables with more than two values
+  int64_t state_bytes = 0;   // bytes per packed state: ceil(log2(domain)) bits per variable,
+                             // packed into 64-bit words that no variable straddles
   double seconds = 0.0;
 };
 

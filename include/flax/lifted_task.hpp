@@ -185,7 +185,8 @@ class LiftedTask {
   // "(pred a b)" for diagnostics and writers.
   std::string atom_string(const GroundAtom& atom) const;
 
-  // Same domain contents (compared structurally, not by pointer), objects, init, functions, goal.
+  // Same domain contents (compared structurally, not by pointer), objects, init, functions, goal
+  // and metric. The problem's name is a label and is not compared.
   friend bool operator==(const LiftedTask& a, const LiftedTask& b);
 
   // name -> id, kept in step with object_names by the parser, restrict() and normalize().

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,8 +54,10 @@ struct MethodOptions {
   // Step boundaries as fractions of B (the reference's B/6 and B/2).
   double step1_fraction = 1.0 / 6.0;
   double step2_fraction = 0.5;
-  // Required by every method but pure.
+  // Required by every method but pure: the GNN, or any other scorer (one score in [0, 1] per
+  // object of the task, in object-id order). `scorer` wins when both are set.
   const ImportanceModel* model = nullptr;
+  std::function<std::vector<double>(const LiftedTask&)> scorer;
   // Required by ploi+relax and flax.
   const RelaxationRules* relaxation_rules = nullptr;
   // Required by ploi+comp and flax.
@@ -72,6 +75,7 @@ struct StepReport {
   std::string step;           // "ploi", "relax", "complement", "full", "fallback"
   int objects = 0;            // objects of the task searched
   std::optional<double> threshold;  // ploi attempts
+  double started_at = 0.0;    // seconds since the start of the call
   double seconds = 0.0;       // wall time of the attempt: restrict, ground, search, validate
   double ground_seconds = 0.0;
   SearchStatus status = SearchStatus::kTimeLimit;

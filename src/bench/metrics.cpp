@@ -80,18 +80,18 @@ Report make_report(const std::vector<Row>& rows, TimeSource time_source) {
   }
   report.rows = static_cast<int64_t>(unique.size());
 
+  // Suites in the order they were run (the order of --suite), not alphabetically: the paper's
+  // easy, medium, hard, expert would otherwise come out easy, expert, hard, medium.
   std::set<std::string> method_set, suite_set;
+  std::vector<std::string> suite_names;
   for (const Row* row : unique) {
     method_set.insert(row->method);
-    suite_set.insert(row->suite);
+    if (suite_set.insert(row->suite).second) suite_names.push_back(row->suite);
   }
   for (const std::string& method : canonical_methods()) {
     if (method_set.erase(method) != 0) report.methods.push_back(method);
   }
   report.methods.insert(report.methods.end(), method_set.begin(), method_set.end());
-  std::vector<std::string> suite_names(suite_set.begin(), suite_set.end());
-  std::sort(suite_names.begin(), suite_names.end(),
-            [](const std::string& a, const std::string& b) { return natural_less(a, b); });
 
   // suite -> method -> seed -> rows
   std::map<std::string, std::map<std::string, std::map<int, std::vector<const Row*>>>> groups;

@@ -279,15 +279,19 @@ class Grounder {
       args.values.insert(args.values.end(), explored_.args.begin() + explored_.args_begin[op],
                          explored_.args.begin() + explored_.args_begin[op + 1]);
       args.close_row();
-      append_clean(pre_, {explored_.pre.data() + explored_.pre_begin[op],
-                          explored_.pre.data() + explored_.pre_begin[op + 1]}, true);
+      append_clean(pre_,
+                   {explored_.pre.data() + explored_.pre_begin[op],
+                    explored_.pre.data() + explored_.pre_begin[op + 1]},
+                   true);
       append_clean(negative, negative_.row(op), false);
       std::span<const int32_t> pre = pre_.row(i);
       for (int32_t a : negative.row(i)) {
         if (static_true_[a] || contains(pre, a)) alive_[i] = 0;
       }
-      append_clean(adds_, {explored_.add.data() + explored_.add_begin[op],
-                           explored_.add.data() + explored_.add_begin[op + 1]}, true);
+      append_clean(adds_,
+                   {explored_.add.data() + explored_.add_begin[op],
+                    explored_.add.data() + explored_.add_begin[op + 1]},
+                   true);
       append_clean(deletes, deletes_.row(op), false);
     }
     negative_ = std::move(negative);
@@ -321,12 +325,14 @@ class Grounder {
       return std::span<const ObjectId>(explored_.args.data() + explored_.args_begin[op],
                                        explored_.args.data() + explored_.args_begin[op + 1]);
     };
-    const int rank_bits = std::max(1, static_cast<int>(std::bit_width(
-                                          static_cast<unsigned>(std::max(1, task_.num_objects())))));
+    const int rank_bits = std::max(
+        1,
+        static_cast<int>(std::bit_width(static_cast<unsigned>(std::max(1, task_.num_objects())))));
     const int action_bits = std::max(
         1, static_cast<int>(std::bit_width(static_cast<unsigned>(domain_.actions.size()))));
     size_t max_arity = 0;
-    for (const ActionSchema& a : domain_.actions) max_arity = std::max(max_arity, a.parameters.size());
+    for (const ActionSchema& a : domain_.actions)
+      max_arity = std::max(max_arity, a.parameters.size());
     std::vector<int32_t> order(n);
     for (int32_t op = 0; op < n; ++op) order[op] = op;
     if (action_bits + rank_bits * static_cast<int>(max_arity) <= 64) {
@@ -373,7 +379,8 @@ class Grounder {
       return ax.size() < ay.size();
     });
     canonical_.assign(atoms.size(), -1);
-    for (size_t i = 0; i < relevant_.size(); ++i) canonical_[relevant_[i]] = static_cast<int32_t>(i);
+    for (size_t i = 0; i < relevant_.size(); ++i)
+      canonical_[relevant_[i]] = static_cast<int32_t>(i);
     adders_ = invert(adds_, atoms.size(), alive_);
     deleters_ = invert(deletes_, atoms.size(), alive_);
   }

@@ -11,8 +11,9 @@ namespace {
 constexpr size_t kMaxCandidates = 5000;
 
 Invariant canonical(Invariant invariant) {
-  std::sort(invariant.parts.begin(), invariant.parts.end(),
-            [](const InvariantPart& a, const InvariantPart& b) { return a.predicate < b.predicate; });
+  std::sort(
+      invariant.parts.begin(), invariant.parts.end(),
+      [](const InvariantPart& a, const InvariantPart& b) { return a.predicate < b.predicate; });
   if (invariant.num_parameters > 0 && !invariant.parts.empty()) {
     // Rename parameters so that the first part fixes its positions in ascending order.
     const std::vector<int>& first = invariant.parts.front().fixed;
@@ -47,9 +48,8 @@ bool same_atom(const Literal& a, const Literal& b) {
 }
 
 bool contains_atom(const std::vector<Literal>& literals, const Literal& atom, bool negated) {
-  return std::any_of(literals.begin(), literals.end(), [&](const Literal& l) {
-    return l.negated == negated && same_atom(l, atom);
-  });
+  return std::any_of(literals.begin(), literals.end(),
+                     [&](const Literal& l) { return l.negated == negated && same_atom(l, atom); });
 }
 
 enum class Verdict { kBalanced, kTooHeavy, kUnbalanced };
@@ -81,9 +81,8 @@ class Synthesizer {
     }
     // Single-part invariants that count nothing only ever have one atom per instance.
     std::erase_if(proven, [&](const Invariant& inv) {
-      return inv.parts.size() == 1 &&
-             static_cast<int>(inv.parts[0].fixed.size()) ==
-                 domain_.predicates[inv.parts[0].predicate].arity();
+      return inv.parts.size() == 1 && static_cast<int>(inv.parts[0].fixed.size()) ==
+                                          domain_.predicates[inv.parts[0].predicate].arity();
     });
     std::sort(proven.begin(), proven.end());
     return proven;

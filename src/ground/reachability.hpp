@@ -31,7 +31,7 @@ struct Exploration {
   std::vector<uint8_t> fluent_predicate;  // per predicate
   std::vector<uint8_t> initially_true;    // per atom
 
-  std::vector<ActionId> action;      // per instance
+  std::vector<ActionId> action;  // per instance
   std::vector<uint32_t> args_begin{0};
   std::vector<ObjectId> args;
   std::vector<uint32_t> pre_begin{0};

@@ -331,6 +331,17 @@ DatasetSummary build_dataset(const DatasetOptions& options, std::ostream* progre
     }
   };
   std::vector<std::thread> threads;
+  // Joins the workers on every exit path, an exception from this thread included.
+  struct JoinGuard {
+    std::atomic<bool>* stop;
+    std::vector<std::thread>* threads;
+    ~JoinGuard() {
+      *stop = true;
+      for (std::thread& thread : *threads) {
+        if (thread.joinable()) thread.join();
+      }
+    }
+  } join_guard{&stop, &threads};
   for (int j = 0; j < options.jobs; ++j) threads.emplace_back(worker);
 
   const auto start = Clock::now();
@@ -401,6 +412,7 @@ DatasetSummary build_dataset(const DatasetOptions& options, std::ostream* progre
   }
   stop = true;
   for (std::thread& thread : threads) thread.join();
+  std::lock_guard lock(mutex);
   if (failure) std::rethrow_exception(failure);
   summary.quotas_filled = all_full();
   report(true);

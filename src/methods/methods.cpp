@@ -41,6 +41,7 @@ using Clock = std::chrono::steady_clock;
 // Without a budget the intermediate steps still need boundaries; they are placed as if the budget
 // were this long, and the last step runs unbounded.
 constexpr double kNominalBudgetSeconds = 60.0;
+constexpr double kThresholdFloor = 1e-6;
 
 bool is_budget_status(SearchStatus status) {
   return status == SearchStatus::kTimeLimit || status == SearchStatus::kMemoryLimit;
@@ -90,7 +91,10 @@ class MethodRun {
  private:
   void check_inputs() const {
     Method m = options_.method;
-    if (m != Method::kPure && !options_.model) {
+    if (!(options_.threshold_decay > 0 && options_.threshold_decay < 1)) {
+      throw FlaxError(ExitCode::kUsage, "the threshold decay must lie strictly between 0 and 1");
+    }
+    if (m != Method::kPure && !options_.model && !options_.scorer) {
       throw FlaxError(ExitCode::kUsage,
                       fmt::format("method {} needs an importance model (--model)", to_string(m)));
     }
@@ -149,6 +153,7 @@ class MethodRun {
                std::optional<double> threshold) {
     StepReport report;
     report.step = step;
+    report.started_at = elapsed();
     report.threshold = threshold;
     report.added = std::move(added);
     AttemptResult outcome;
@@ -164,7 +169,7 @@ class MethodRun {
   }
 
   bool record(StepReport report, const AttemptResult& outcome) {
-    report.seconds = outcome.seconds;
+    report.seconds = elapsed() - report.started_at;
     report.ground_seconds = outcome.grounding.seconds;
     report.status = outcome.status;
     report.grounding = outcome.grounding;
@@ -197,7 +202,12 @@ class MethodRun {
   // PLOI: goal objects plus scores above a falling threshold, until `deadline`. Returns true when
   // solved. Leaves the last set in in_set_.
   bool ploi_phase(const Deadline& deadline) {
-    if (scores_.empty()) scores_ = options_.model->score(task_);
+    if (scores_.empty()) {
+      scores_ = options_.scorer ? options_.scorer(task_) : options_.model->score(task_);
+      if (static_cast<int>(scores_.size()) != task_.num_objects()) {
+        throw FlaxError(ExitCode::kInternal, "object scorer returned the wrong number of scores");
+      }
+    }
     std::vector<AddedObject> added;
     for (ObjectId o : task_.goal_objects()) add(o, "goal", &added);
     threshold_ = options_.initial_threshold;
@@ -214,8 +224,15 @@ class MethodRun {
       for (ObjectId o = 0; o < task_.num_objects(); ++o) {
         if (!in_set_[o]) best_outside = std::max(best_outside, scores_[o]);
       }
-      while (threshold_ >= best_outside && threshold_ > 0) threshold_ *= options_.threshold_decay;
-      if (threshold_ < 1e-12) threshold_ = -1.0;  // scores of exactly 0: admit everything
+      while (threshold_ >= best_outside) {
+        threshold_ *= options_.threshold_decay;
+        // Far below any meaningful score (and before floating point stops shrinking it):
+        // admit everything left.
+        if (threshold_ < kThresholdFloor) {
+          threshold_ = -1.0;
+          break;
+        }
+      }
       for (ObjectId o = 0; o < task_.num_objects(); ++o) {
         if (scores_[o] > threshold_) add(o, fmt::format("score {:.3f}", scores_[o]), &added);
       }
@@ -225,9 +242,10 @@ class MethodRun {
 
   // Step 2: the rough plan of the rule-relaxed full task; its objects join the set.
   bool relax_phase(const Deadline& deadline) {
-    LiftedTask relaxed = options_.relaxation_rules->apply(task_);
     StepReport report;
     report.step = "relax";
+    report.started_at = elapsed();
+    LiftedTask relaxed = options_.relaxation_rules->apply(task_);
     report.objects = relaxed.num_objects();
     AttemptResult outcome =
         plan_attempt(relaxed, &task_, search_options(), deadline);

@@ -51,8 +51,11 @@ RelaxedExploration::RelaxedExploration(const GroundTask& task) {
   }
   fact_cost_.assign(num_facts, kUnreached);
   supporter_.assign(num_facts, -1);
-  unsatisfied_.assign(num_ops, 0);
-  op_value_.assign(num_ops, 0);
+  op_state_.resize(num_ops);
+  for (int op = 0; op < num_ops; ++op) {
+    op_reset_add_.push_back({op_cost_[op], num_pre_[op]});
+    op_reset_max_.push_back({0, num_pre_[op]});
+  }
 }
 
 void RelaxedExploration::push(int64_t key, int32_t fact) {
@@ -89,12 +92,8 @@ int32_t RelaxedExploration::pop(int64_t& key) {
 bool RelaxedExploration::explore(std::span<const int32_t> state, Mode mode) {
   std::fill(fact_cost_.begin(), fact_cost_.end(), kUnreached);
   std::fill(supporter_.begin(), supporter_.end(), -1);
-  std::copy(num_pre_.begin(), num_pre_.end(), unsatisfied_.begin());
-  if (mode == Mode::kAdd) {
-    std::copy(op_cost_.begin(), op_cost_.end(), op_value_.begin());
-  } else {
-    std::fill(op_value_.begin(), op_value_.end(), 0);
-  }
+  const auto& reset = mode == Mode::kAdd ? op_reset_add_ : op_reset_max_;
+  std::copy(reset.begin(), reset.end(), op_state_.begin());
   // Leftovers of an evaluation that stopped early.
   for (int64_t b = current_bucket_; b <= highest_bucket_; ++b) buckets_[b].clear();
   far_heap_.clear();
@@ -132,13 +131,15 @@ bool RelaxedExploration::explore(std::span<const int32_t> state, Mode mode) {
     }
     for (int32_t c = consumer_begin_[fact]; c < consumer_begin_[fact + 1]; ++c) {
       const int32_t op = consumers_[c];
+      OpState& state_of_op = op_state_[op];
       if (mode == Mode::kAdd) {
-        op_value_[op] += key;
-      } else if (key > op_value_[op]) {
-        op_value_[op] = key;
+        state_of_op.value += key;
+      } else if (key > state_of_op.value) {
+        state_of_op.value = key;
       }
-      if (--unsatisfied_[op] != 0) continue;
-      const int64_t value = mode == Mode::kAdd ? op_value_[op] : op_value_[op] + op_cost_[op];
+      if (--state_of_op.unsatisfied != 0) continue;
+      const int64_t value =
+          mode == Mode::kAdd ? state_of_op.value : state_of_op.value + op_cost_[op];
       for (int32_t i = eff_begin_[op]; i < eff_begin_[op + 1]; ++i) {
         const int32_t effect = eff_facts_[i];
         if (value < fact_cost_[effect]) {

@@ -62,8 +62,14 @@ class RelaxedExploration {
   // Per-evaluation scratch.
   std::vector<int64_t> fact_cost_;
   std::vector<int32_t> supporter_;
-  std::vector<int32_t> unsatisfied_;
-  std::vector<int64_t> op_value_;
+  // Unsatisfied-precondition count and accumulated cost side by side: one cache line per
+  // operator touched. op_reset_ holds the values every evaluation starts from.
+  struct OpState {
+    int64_t value;
+    int32_t unsatisfied;
+  };
+  std::vector<OpState> op_state_;
+  std::vector<OpState> op_reset_add_, op_reset_max_;
   std::vector<uint8_t> is_goal_;
 
   // Bucket queue for small keys, a binary heap for the rare huge ones (h^add sums).

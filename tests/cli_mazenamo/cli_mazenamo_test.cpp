@@ -147,7 +147,9 @@ TEST_F(FlaxMazenamo, GenerateSolvesSortsAndResumes) {
     if (level < 0) {
       EXPECT_TRUE(verdict == "trivial" || verdict == "unsolved" || verdict == "too-hard")
           << verdict;
-      if (verdict == "trivial") EXPECT_TRUE(length < 5 || length < 0) << line;
+      if (verdict == "trivial") {
+        EXPECT_LT(length, 5) << line;
+      }
       continue;
     }
     ++kept;

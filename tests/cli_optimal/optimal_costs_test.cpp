@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,6 +36,9 @@ struct IpcTask {
   int64_t fd_expansions = 0;
   double fd_wall_s = 0;
 };
+
+// gtest prints the parameter of a failing test; the task's file says it all.
+void PrintTo(const IpcTask& task, std::ostream* os) { *os << task.problem_file; }
 
 std::string ipc_dir() { return std::string(FLAX_SHARED_DIR) + "/ipc/"; }
 

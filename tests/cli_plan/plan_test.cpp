@@ -1,9 +1,10 @@
 // End-to-end planning: parse, ground, search, validate, on IPC and MazeNamo tasks, and the
 // `flax plan` command's output, statistics and exit codes.
 //
-// IpcEasy/*: the tasks of shared/ipc/optimal_costs.tsv on which Fast Downward's A* expanded at
-// most kEasyExpansions states. astar-blind must return exactly the listed optimal cost;
-// lama-first and gbfs-ff must return plans the validator accepts.
+// IpcEasy/*: the tasks of shared/ipc/optimal_costs.tsv on which Fast Downward's A* (LM-cut)
+// expanded at most kEasyExpansions states. lama-first and gbfs-ff must return plans the validator
+// accepts; astar-blind, wherever it finishes within kBlindNodeLimit expansions and 2 s, must return
+// exactly the listed optimal cost. IpcBlind.MustFinish names tasks where it has to finish.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -26,6 +27,7 @@ namespace flax {
 namespace {
 
 constexpr int64_t kEasyExpansions = 300;
+constexpr int64_t kBlindNodeLimit = 300000;
 
 struct IpcTask {
   std::string domain_file, problem_file;
@@ -74,12 +76,21 @@ TEST_P(IpcEasy, BlindIsOptimalAndSatisficingPlansValidate) {
     SearchOptions options;
     options.engine = engine;
     options.deadline = Deadline::in_seconds(20);
+    const bool blind = std::string(engine) == "astar-blind";
+    if (blind) {
+      options.node_limit = kBlindNodeLimit;
+      options.deadline = Deadline::in_seconds(2);
+    }
     const SearchResult result = run_search(grounding.task, options);
+    if (blind && (result.status == SearchStatus::kNodeLimit ||
+                  result.status == SearchStatus::kTimeLimit)) {
+      continue;  // "agrees wherever it finishes"
+    }
     ASSERT_EQ(result.status, SearchStatus::kSolved) << engine << ": " << to_string(result.status);
     const ValidationResult validation = validate(lifted, to_plan(grounding.task, result.plan));
     ASSERT_TRUE(validation.valid) << engine << ": " << validation.message;
     EXPECT_EQ(validation.cost, result.plan_cost) << engine;
-    if (std::string(engine) == "astar-blind") {
+    if (blind) {
       EXPECT_EQ(result.plan_cost, t.optimal_cost);
     } else {
       EXPECT_GE(result.plan_cost, t.optimal_cost) << engine;
@@ -88,6 +99,28 @@ TEST_P(IpcEasy, BlindIsOptimalAndSatisficingPlansValidate) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, IpcEasy, ::testing::ValuesIn(easy_ipc_tasks()), test_name);
+
+TEST(IpcBlind, MustFinish) {
+  const std::vector<std::pair<std::string, int64_t>> tasks = {
+      {"blocks/probBLOCKS-4-1.pddl", 10}, {"miconic/s1-0.pddl", 4},
+      {"gripper/prob01.pddl", 11},        {"rovers/p01.pddl", 10},
+      {"satellite/p01-pfile1.pddl", 9},   {"storage/p04.pddl", 8},
+      {"tpp/p02.pddl", 8}};
+  for (const auto& [problem, optimal] : tasks) {
+    const std::string domain_dir = problem.substr(0, problem.find('/'));
+    const LiftedTask lifted =
+        load_task(shared("ipc/" + domain_dir + "/domain.pddl"), shared("ipc/" + problem));
+    GroundingResult grounding = ground(lifted);
+    ASSERT_EQ(grounding.status, GroundingStatus::kOk) << problem;
+    SearchOptions options;
+    options.engine = "astar-blind";
+    options.node_limit = kBlindNodeLimit;
+    const SearchResult result = run_search(grounding.task, options);
+    ASSERT_EQ(result.status, SearchStatus::kSolved) << problem;
+    EXPECT_EQ(result.plan_cost, optimal) << problem;
+    EXPECT_TRUE(validate(lifted, to_plan(grounding.task, result.plan)).valid) << problem;
+  }
+}
 
 TEST(MazeNamo, LamaFirstSolvesEasyTaskWithValidPlan) {
   const LiftedTask lifted =

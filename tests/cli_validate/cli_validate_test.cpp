@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 const std::string kShared = FLAX_SHARED_DIR;
 const std::string kMazeDomain = kShared + "/reference/domains/mazenamo.pddl";
 
-struct Run {
+struct Outcome {
   int exit_code = -1;
   std::string out;
   std::string err;
@@ -55,20 +55,20 @@ class FlaxValidate : public ::testing::Test {
     return path.string();
   }
 
-  Run flax(const std::string& arguments) {
+  Outcome flax(const std::string& arguments) {
     const fs::path out = dir_ / "stdout.txt";
     const fs::path err = dir_ / "stderr.txt";
     const std::string command = std::string("'") + FLAX_BINARY + "' " + arguments + " >'" +
                                 out.string() + "' 2>'" + err.string() + "'";
     const int status = std::system(command.c_str());
-    Run run;
+    Outcome run;
     run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     run.out = slurp(out);
     run.err = slurp(err);
     return run;
   }
 
-  Run validate(const std::string& plan_text) {
+  Outcome validate(const std::string& plan_text) {
     const std::string plan = write("plan.txt", plan_text);
     return flax("validate '" + kMazeDomain + "' '" + problem_ + "' '" + plan + "'");
   }
@@ -78,7 +78,7 @@ class FlaxValidate : public ::testing::Test {
 };
 
 TEST_F(FlaxValidate, ValidPlanPrintsItsCostAndExitsZero) {
-  const Run run = validate(
+  const Outcome run = validate(
       "(TurnLeftWhenDown r)\n(MoveForwardWhenRight r p6 p7)\n(MoveForwardWhenRight r p7 p8)\n"
       "(TurnRightWhenRight r)\n(MoveForwardWhenDown r p8 p13)\n(MoveForwardWhenDown r p13 p18)\n"
       "; cost = 6 (unit cost)\n");
@@ -88,7 +88,7 @@ TEST_F(FlaxValidate, ValidPlanPrintsItsCostAndExitsZero) {
 }
 
 TEST_F(FlaxValidate, FailingStepIsNamedWithItsUnsatisfiedPreconditions) {
-  const Run run = validate(
+  const Outcome run = validate(
       "(TurnLeftWhenDown r)\n(TurnRightWhenRight r)\n"
       "(PickUpFromGroundWhenDown r o12 p6 p11)\n");
   EXPECT_EQ(run.exit_code, 1);
@@ -98,7 +98,7 @@ TEST_F(FlaxValidate, FailingStepIsNamedWithItsUnsatisfiedPreconditions) {
 }
 
 TEST_F(FlaxValidate, PushIntoAWallListsEveryUnsatisfiedPrecondition) {
-  const Run run = validate(
+  const Outcome run = validate(
       "(PushObstacleWhenDown r o12 p6 p11 p16)\n"
       "(PushObstacleWhenDown r o12 p11 p16 p21)\n");
   EXPECT_EQ(run.exit_code, 1);
@@ -108,7 +108,7 @@ TEST_F(FlaxValidate, PushIntoAWallListsEveryUnsatisfiedPrecondition) {
 }
 
 TEST_F(FlaxValidate, WrongArgumentTypeIsExplained) {
-  const Run run = validate("(MoveForwardWhenDown r o12 p11)\n");
+  const Outcome run = validate("(MoveForwardWhenDown r o12 p11)\n");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.out,
             "invalid: step 1 of 1 is not applicable: (moveforwardwhendown r o12 p11)\n"
@@ -116,7 +116,7 @@ TEST_F(FlaxValidate, WrongArgumentTypeIsExplained) {
 }
 
 TEST_F(FlaxValidate, UnmetGoalIsReported) {
-  const Run run = validate("(TurnLeftWhenDown r)\n(MoveForwardWhenRight r p6 p7)\n");
+  const Outcome run = validate("(TurnLeftWhenDown r)\n(MoveForwardWhenRight r p6 p7)\n");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.out,
             "invalid: all 2 steps apply, but the goal does not hold\n"
@@ -125,7 +125,7 @@ TEST_F(FlaxValidate, UnmetGoalIsReported) {
 
 TEST_F(FlaxValidate, QuietPrintsNothing) {
   const std::string empty_plan = write("empty.txt", "");
-  const Run run =
+  const Outcome run =
       flax("validate -q '" + kMazeDomain + "' '" + problem_ + "' '" + empty_plan + "'");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.out, "");
@@ -134,7 +134,7 @@ TEST_F(FlaxValidate, QuietPrintsNothing) {
 
 TEST_F(FlaxValidate, UnknownActionIsBadInputWithPosition) {
   const std::string plan = write("plan.txt", "; two steps\n(TurnLeftWhenDown r)\n  (Jump r p7)\n");
-  const Run run = flax("validate '" + kMazeDomain + "' '" + problem_ + "' '" + plan + "'");
+  const Outcome run = flax("validate '" + kMazeDomain + "' '" + problem_ + "' '" + plan + "'");
   EXPECT_EQ(run.exit_code, 33);
   EXPECT_EQ(run.out, "");
   EXPECT_EQ(run.err, plan +
@@ -143,7 +143,7 @@ TEST_F(FlaxValidate, UnknownActionIsBadInputWithPosition) {
 }
 
 TEST_F(FlaxValidate, UnknownObjectAndUnbalancedParenthesesAreBadInput) {
-  Run run = validate("(TurnLeftWhenDown robot)\n");
+  Outcome run = validate("(TurnLeftWhenDown robot)\n");
   EXPECT_EQ(run.exit_code, 33);
   EXPECT_NE(run.err.find("plan.txt:1:19: unknown object 'robot'"), std::string::npos) << run.err;
   run = validate("(TurnLeftWhenDown r\n");
@@ -152,7 +152,7 @@ TEST_F(FlaxValidate, UnknownObjectAndUnbalancedParenthesesAreBadInput) {
 }
 
 TEST_F(FlaxValidate, MissingFilesAreBadInput) {
-  const Run run = flax("validate '" + kMazeDomain + "' '" + problem_ + "' '" +
+  const Outcome run = flax("validate '" + kMazeDomain + "' '" + problem_ + "' '" +
                        (dir_ / "no_such_plan.txt").string() + "'");
   EXPECT_EQ(run.exit_code, 33);
   EXPECT_NE(run.err.find("no_such_plan.txt"), std::string::npos) << run.err;
@@ -162,7 +162,7 @@ TEST_F(FlaxValidate, MissingFilesAreBadInput) {
 TEST_F(FlaxValidate, MalformedProblemIsBadInput) {
   const std::string broken = write("broken.pddl", "(define (problem p) (:domain mazenamo)");
   const std::string plan = write("plan.txt", "");
-  const Run run = flax("validate '" + kMazeDomain + "' '" + broken + "' '" + plan + "'");
+  const Outcome run = flax("validate '" + kMazeDomain + "' '" + broken + "' '" + plan + "'");
   EXPECT_EQ(run.exit_code, 33);
   EXPECT_NE(run.err.find("broken.pddl:"), std::string::npos) << run.err;
 }
@@ -176,7 +176,7 @@ TEST_F(FlaxValidate, ActionCostsOnAnIpcTask) {
   const std::string plan = write("elevators.txt",
                                  "(move-up-fast fast0 n0 n4)\n(move-down-fast fast0 n4 n2)\n"
                                  "(move-down-slow slow0-0 n2 n1)\n");
-  const Run run = flax("validate '" + dir + "domain.pddl' '" + dir + "p01.pddl' '" + plan + "'");
+  const Outcome run = flax("validate '" + dir + "domain.pddl' '" + dir + "p01.pddl' '" + plan + "'");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.out,
             "invalid: all 3 steps apply, but the goal does not hold\n"
@@ -205,7 +205,7 @@ TEST_F(FlaxValidate, ReferenceProblemWithAHandPlan) {
 (MoveForwardWhenLeft r p35 p34)
 (MoveForwardWhenLeft r p34 p33)
 )");
-  const Run run = flax("validate '" + kMazeDomain + "' '" + problem + "' '" + plan + "'");
+  const Outcome run = flax("validate '" + kMazeDomain + "' '" + problem + "' '" + plan + "'");
   EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_EQ(run.out, "valid, cost 14\n");
 }

@@ -97,8 +97,8 @@ inline LiftedTask permuted(const LiftedTask& task, uint32_t seed) {
 // Random walks through the grounded task, checked step by step against the STRIPS semantics of
 // the lifted task: the same operators apply, successors agree atom for atom, mutex groups hold,
 // and the goal test agrees.
-inline void check_against_strips(const LiftedTask& task, const GroundTask& g, int walks,
-                                 int steps, uint32_t seed) {
+inline void check_against_strips(const LiftedTask& task, const GroundTask& g, int walks, int steps,
+                                 uint32_t seed) {
   std::map<GroundAtom, int> index;
   auto intern = [&](const GroundAtom& a) {
     auto [it, inserted] = index.emplace(a, static_cast<int>(index.size()));
@@ -172,13 +172,15 @@ inline void check_against_strips(const LiftedTask& task, const GroundTask& g, in
         const GroundOperator& op = g.operators[o];
         const bool fdr = std::all_of(op.preconditions.begin(), op.preconditions.end(),
                                      [&](FactPair f) { return state[f.var] == f.value; });
-        const bool reference = std::all_of(strips[o].pre.begin(), strips[o].pre.end(),
-                                           [&](auto p) { return (truth[p.first] != 0) == p.second; });
+        const bool reference = std::all_of(strips[o].pre.begin(), strips[o].pre.end(), [&](auto p) {
+          return (truth[p.first] != 0) == p.second;
+        });
         ASSERT_EQ(fdr, reference) << operator_name(op, task) << " at step " << step;
         if (fdr) applicable.push_back(o);
       }
       if (applicable.empty() || step == steps) break;
-      const int o = applicable[std::uniform_int_distribution<size_t>(0, applicable.size() - 1)(rng)];
+      const int o =
+          applicable[std::uniform_int_distribution<size_t>(0, applicable.size() - 1)(rng)];
       for (int d : strips[o].del) truth[d] = 0;
       for (int a : strips[o].add) truth[a] = 1;
       for (FactPair f : g.operators[o].effects) state[f.var] = f.value;

@@ -48,7 +48,8 @@ std::string typed_problem(const std::string& goal) {
 (define (problem typed-1) (:domain typed)
   (:objects t1 - truck c1 - car a b e - place)
   (:init (at t1 a) (at c1 b) (road a b) (road b depot) (road depot a))
-  (:goal )" + goal + "))";
+  (:goal )" +
+         goal + "))";
 }
 
 std::multiset<std::string> names_of(const GroundTask& g, const LiftedTask& t) {
@@ -64,9 +65,9 @@ TEST(Ground, TypingEitherConstantsAndNoOps) {
   // drive: 2 vehicles x 3 roads (every place is reachable for both); refuel: the truck only;
   // mark: the car and the four places (either car place), not the truck; wait changes nothing.
   const std::multiset<std::string> expected = {
-      "(drive t1 a b)",  "(drive t1 b depot)", "(drive t1 depot a)", "(drive c1 a b)",
-      "(drive c1 b depot)", "(drive c1 depot a)", "(refuel t1)",     "(mark c1)",
-      "(mark depot)",    "(mark a)",           "(mark b)",           "(mark e)"};
+      "(drive t1 a b)",     "(drive t1 b depot)", "(drive t1 depot a)", "(drive c1 a b)",
+      "(drive c1 b depot)", "(drive c1 depot a)", "(refuel t1)",        "(mark c1)",
+      "(mark depot)",       "(mark a)",           "(mark b)",           "(mark e)"};
   EXPECT_EQ(names_of(r.task, task), expected);
   EXPECT_EQ(r.stats.operators, 12);
   EXPECT_TRUE(r.task.unit_cost);
@@ -76,7 +77,8 @@ TEST(Ground, TypingEitherConstantsAndNoOps) {
   // Each vehicle's position is one variable without a "none" value.
   int position_variables = 0;
   for (const GroundVariable& var : r.task.variables) {
-    if (var.domain_size() == 3 && std::count(var.value_atoms.begin(), var.value_atoms.end(), -1) == 0) {
+    if (var.domain_size() == 3 &&
+        std::count(var.value_atoms.begin(), var.value_atoms.end(), -1) == 0) {
       ++position_variables;
     }
   }
@@ -141,7 +143,7 @@ TEST(Ground, EqualityNegativePreconditionsAndCosts) {
   std::map<std::string, int64_t> cost;
   for (const GroundOperator& op : r.task.operators) cost[operator_name(op, task)] = op.cost;
   const std::map<std::string, int64_t> expected = {
-      {"(turn-on s1)", 5},  {"(turn-on s2)", 7},    {"(turn-off s1)", 2}, {"(turn-off s2)", 2},
+      {"(turn-on s1)", 5},  {"(turn-on s2)", 7},   {"(turn-off s1)", 2}, {"(turn-off s2)", 2},
       {"(turn-off s3)", 2}, {"(couple s1 s2)", 0}, {"(couple s1 s3)", 0}};
   EXPECT_EQ(cost, expected);
   EXPECT_FALSE(r.task.unit_cost);
@@ -189,9 +191,8 @@ TEST(Ground, DeletesWithoutPreconditionStayExpressible) {
   check_contract(r.task);
   const FactPair home = r.task.atom_facts.at(std::distance(
       r.task.atoms.begin(),
-      std::find_if(r.task.atoms.begin(), r.task.atoms.end(), [&](const GroundAtom& a) {
-        return task.atom_string(a) == "(at home)";
-      })));
+      std::find_if(r.task.atoms.begin(), r.task.atoms.end(),
+                   [&](const GroundAtom& a) { return task.atom_string(a) == "(at home)"; })));
   EXPECT_EQ(r.task.variables[home.var].domain_size(), 2);
   check_against_strips(task, r.task, 10, 20, 3);
 }

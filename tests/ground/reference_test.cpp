@@ -85,9 +85,11 @@ TEST(GroundReference, MazeNamoVariables) {
   const GroundVariable* position = variable_of(g, task, "(rat r p36)");
   ASSERT_NE(position, nullptr);
   int reachable_positions = 0;
-  for (const GroundAtom& a : g.atoms) reachable_positions += task.atom_string(a).rfind("(rat ", 0) == 0;
+  for (const GroundAtom& a : g.atoms)
+    reachable_positions += task.atom_string(a).rfind("(rat ", 0) == 0;
   EXPECT_EQ(position->domain_size(), reachable_positions);
-  for (const std::string& name : value_names(g, task, *position)) EXPECT_EQ(name.rfind("(rat r ", 0), 0u);
+  for (const std::string& name : value_names(g, task, *position))
+    EXPECT_EQ(name.rfind("(rat r ", 0), 0u);
 
   // The heading: one variable of four values.
   const GroundVariable* heading = variable_of(g, task, "(dirisup r)");
@@ -116,9 +118,8 @@ TEST(GroundReference, SameGroundingWhateverTheInputOrder) {
   tasks.push_back(mazenamo("10x10_easy", "mazenamo_problem_0.pddl"));
   for (const char* dir : {"depot", "tidybot-opt11-strips", "elevators-opt08-strips", "mprime"}) {
     const std::string base = shared_dir() + "/ipc/" + dir + "/";
-    tasks.push_back(load_task(base + "domain.pddl", base + (std::string(dir) == "mprime"
-                                                               ? "prob01.pddl"
-                                                               : "p01.pddl")));
+    tasks.push_back(load_task(base + "domain.pddl",
+                              base + (std::string(dir) == "mprime" ? "prob01.pddl" : "p01.pddl")));
   }
   for (const LiftedTask& task : tasks) {
     GroundingResult original = ground(task);
@@ -160,9 +161,10 @@ TEST(GroundReference, EveryIpcTaskGrounds) {
     GroundingResult r = ground(task);
     ASSERT_EQ(r.status, GroundingStatus::kOk) << r.reason;
     EXPECT_GT(r.stats.operators, 0);
-    EXPECT_EQ(r.task.unit_cost, !task.uses_action_costs() ||
-                                    std::all_of(r.task.operators.begin(), r.task.operators.end(),
-                                                [](const GroundOperator& op) { return op.cost == 1; }));
+    EXPECT_EQ(r.task.unit_cost,
+              !task.uses_action_costs() ||
+                  std::all_of(r.task.operators.begin(), r.task.operators.end(),
+                              [](const GroundOperator& op) { return op.cost == 1; }));
     if (domain != previous_domain) {
       testing::check_contract(r.task);
       testing::check_against_strips(task, r.task, 2, 25, 11);

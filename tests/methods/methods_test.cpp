@@ -1,0 +1,295 @@
+// The five methods on hand-made MazeNamo tasks whose important objects are known. A fixed scorer
+// stands in for the GNN, so each test says exactly which objects step 1 keeps.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <string>
+
+#include "flax/errors.hpp"
+#include "flax/mazenamo.hpp"
+#include "flax/methods.hpp"
+#include "flax/pddl.hpp"
+
+namespace flax {
+namespace {
+
+LiftedTask maze(const std::string& text) {
+  return mazenamo::task_from_map(mazenamo::parse_map_text(text, "<test>"));
+}
+
+std::string cell(const LiftedTask& task, int row, int col, int n) {
+  (void)task;
+  return "p" + std::to_string(row * n + col);
+}
+
+// Scores every object 0.95 except the named ones, which get the given scores.
+std::function<std::vector<double>(const LiftedTask&)> scorer(
+    std::map<std::string, double> overrides) {
+  return [overrides](const LiftedTask& task) {
+    std::vector<double> scores(task.num_objects(), 0.95);
+    for (ObjectId o = 0; o < task.num_objects(); ++o) {
+      auto it = overrides.find(task.object_names[o]);
+      if (it != overrides.end()) scores[o] = it->second;
+    }
+    return scores;
+  };
+}
+
+const RelaxationRules& relax_rules() {
+  static const RelaxationRules rules = RelaxationRules::load(
+      std::string(FLAX_SOURCE_DIR) + "/data/rules/mazenamo_relaxation_rules_1.json",
+      *mazenamo::builtin_domain());
+  return rules;
+}
+
+const ComplementaryRules& comp_rules() {
+  static const ComplementaryRules rules = ComplementaryRules::load(
+      std::string(FLAX_SOURCE_DIR) + "/data/rules/mazenamo_complementary_rules.json",
+      *mazenamo::builtin_domain());
+  return rules;
+}
+
+MethodOptions options_for(Method method) {
+  MethodOptions options;
+  options.method = method;
+  options.time_limit = 20.0;
+  options.relaxation_rules = &relax_rules();
+  options.complementary_rules = &comp_rules();
+  return options;
+}
+
+bool added(const StepReport& step, const std::string& name, const std::string& reason_prefix) {
+  return std::any_of(step.added.begin(), step.added.end(), [&](const AddedObject& a) {
+    return a.name == name && a.reason.rfind(reason_prefix, 0) == 0;
+  });
+}
+
+// A light box blocks a one-cell corridor: the robot must pick it up. The light box and its cell
+// are the objects a GNN could miss.
+constexpr const char* kLightCorridor =
+    "########\n"
+    "#>L...G#\n"
+    "########\n"
+    "########\n"
+    "########\n"
+    "########\n"
+    "########\n"
+    "########\n";
+// A heavy box blocks the way down from the robot's dead end; it must be pushed into the pocket.
+constexpr const char* kHeavyPocket =
+    "#######\n"
+    "##v####\n"
+    "#.H..G#\n"
+    "##.####\n"
+    "#######\n"
+    "#######\n"
+    "#######\n";
+
+TEST(Methods, PureSolvesAndValidatesOnFullTask) {
+  LiftedTask task = maze(kLightCorridor);
+  MethodResult result = run_method(task, options_for(Method::kPure));
+  ASSERT_EQ(result.status, SearchStatus::kSolved);
+  ASSERT_TRUE(result.plan.has_value());
+  EXPECT_TRUE(validate(task, *result.plan).valid);
+  ASSERT_EQ(result.steps.size(), 1u);
+  EXPECT_EQ(result.steps[0].step, "full");
+  EXPECT_EQ(result.steps[0].objects, task.num_objects());
+}
+
+TEST(Methods, PloiKeepsGoalObjectsAndHighScores) {
+  LiftedTask task = maze(kLightCorridor);
+  MethodOptions options = options_for(Method::kPloi);
+  options.scorer = scorer({});  // everything scores 0.95: the first set is the whole task
+  MethodResult result = run_method(task, options);
+  ASSERT_EQ(result.status, SearchStatus::kSolved);
+  EXPECT_TRUE(validate(task, *result.plan).valid);
+  ASSERT_GE(result.steps.size(), 1u);
+  EXPECT_EQ(result.steps[0].step, "ploi");
+  ASSERT_TRUE(result.steps[0].threshold.has_value());
+  EXPECT_DOUBLE_EQ(*result.steps[0].threshold, 0.81);
+}
+
+TEST(Methods, PloiLowersThresholdUntilTheMissingBoxPasses) {
+  LiftedTask task = maze(kLightCorridor);
+  MethodOptions options = options_for(Method::kPloi);
+  // The box scores 0.5: excluded at 0.81, its cell is blocked, the task is unsolvable. The
+  // threshold falls 0.81 -> 0.729 -> ... -> 0.478 (first value below 0.5).
+  options.scorer = scorer({{"o11", 0.5}});  // the light box on cell 10
+  MethodResult result = run_method(task, options);
+  ASSERT_EQ(result.status, SearchStatus::kSolved);
+  ASSERT_EQ(result.steps.size(), 2u);
+  EXPECT_EQ(result.steps[0].status, SearchStatus::kUnsolvable);
+  EXPECT_LT(*result.steps[1].threshold, 0.5);
+  EXPECT_GT(*result.steps[1].threshold, 0.5 * 0.9);
+  EXPECT_TRUE(added(result.steps[1], "o11", "score"));
+  EXPECT_TRUE(validate(task, *result.plan).valid);
+}
+
+TEST(Methods, RoughPlanRecoversBoxTheGnnMissed) {
+  // The GNN misses the heavy box and the pocket under it. Step 1 gets no time, so step 2's rough
+  // plan (which pushes the box: the relaxation removes only light boxes) must bring both.
+  LiftedTask task = maze(kHeavyPocket);
+  const int n = 7;
+  std::string box = "o" + std::to_string(2 * n + 2 + 1);
+  std::string pocket = cell(task, 3, 2, n);
+  ASSERT_TRUE(task.find_object(box).has_value());
+  MethodOptions options = options_for(Method::kFlax);
+  options.scorer = scorer({{box, 0.0}, {pocket, 0.0}});
+  options.step1_fraction = 0.0;
+  MethodResult result = run_method(task, options);
+  ASSERT_EQ(result.status, SearchStatus::kSolved) << result.steps.size();
+  ASSERT_TRUE(validate(task, *result.plan).valid);
+  ASSERT_GE(result.steps.size(), 1u);
+  EXPECT_EQ(result.steps[0].step, "relax");
+  // The relaxed task keeps heavy boxes, so its rough plan is already valid on the full task.
+  EXPECT_TRUE(result.steps[0].plan_valid_on_full);
+}
+
+TEST(Methods, RoughPlanCellsAndRuleRecoverTheLightBox) {
+  // The GNN misses the light box and its cell. The relaxed task (light boxes removed) walks
+  // through the cell: the rough plan brings the cell, the oAt rule then brings the box on it.
+  LiftedTask task = maze(kLightCorridor);
+  const int n = 8;
+  std::string light_cell = cell(task, 1, 2, n);
+  std::string light_box = "o" + std::to_string(1 * n + 2 + 1);
+  MethodOptions options = options_for(Method::kFlax);
+  options.scorer = scorer({{light_box, 0.0}, {light_cell, 0.0}});
+  options.step1_fraction = 0.0;
+  MethodResult result = run_method(task, options);
+  ASSERT_EQ(result.status, SearchStatus::kSolved);
+  ASSERT_TRUE(validate(task, *result.plan).valid);
+  ASSERT_EQ(result.steps.size(), 2u);
+  EXPECT_EQ(result.steps[0].step, "relax");
+  EXPECT_FALSE(result.steps[0].plan_valid_on_full);  // it walked through the box
+  EXPECT_EQ(result.steps[1].step, "complement");
+  EXPECT_TRUE(added(result.steps[1], light_cell, "rough plan"));
+  EXPECT_TRUE(added(result.steps[1], light_box, "rule oat"));
+}
+
+TEST(Methods, OnlyTheComplementaryRuleRecoversTheCellUnderABox) {
+  // The GNN keeps the heavy box but misses the cell it stands on: without that cell the box is
+  // nowhere and cannot be pushed. ploi+comp's rule brings the cell back.
+  LiftedTask task = maze(kHeavyPocket);
+  const int n = 7;
+  std::string box = "o" + std::to_string(2 * n + 2 + 1);
+  std::string box_cell = cell(task, 2, 2, n);
+  MethodOptions options = options_for(Method::kPloiComp);
+  options.scorer = scorer({{box, 0.95}, {box_cell, 0.0}});
+  options.step2_fraction = 0.0;  // no PLOI attempt: the rule alone must do it
+  MethodResult result = run_method(task, options);
+  ASSERT_EQ(result.status, SearchStatus::kSolved);
+  ASSERT_TRUE(validate(task, *result.plan).valid);
+  ASSERT_EQ(result.steps.size(), 1u);
+  EXPECT_EQ(result.steps[0].step, "complement");
+  EXPECT_TRUE(added(result.steps[0], box_cell, "rule oat"));
+}
+
+TEST(Methods, FallbackPlansOnFullTaskWhenFinalTaskFails) {
+  // Scores keep out the light box and its cell, and step 1 and 2 get no time: step 3's set lacks
+  // the box, so only the fallback to the full task can solve it. Paper-faithful mode gives up.
+  LiftedTask task = maze(kLightCorridor);
+  const int n = 8;
+  std::string light_cell = cell(task, 1, 2, n);
+  std::string light_box = "o" + std::to_string(1 * n + 2 + 1);
+  MethodOptions options = options_for(Method::kPloiComp);
+  options.scorer = scorer({{light_box, 0.0}, {light_cell, 0.0}});
+  options.step2_fraction = 0.0;
+  MethodResult with = run_method(task, options);
+  ASSERT_EQ(with.status, SearchStatus::kSolved);
+  ASSERT_EQ(with.steps.size(), 2u);
+  EXPECT_EQ(with.steps[0].status, SearchStatus::kUnsolvable);
+  EXPECT_EQ(with.steps[1].step, "fallback");
+  EXPECT_TRUE(validate(task, *with.plan).valid);
+
+  options.fallback = false;
+  MethodResult without = run_method(task, options);
+  EXPECT_NE(without.status, SearchStatus::kSolved);
+  EXPECT_FALSE(without.plan.has_value());
+  EXPECT_EQ(without.steps.size(), 1u);
+}
+
+TEST(Methods, UnsolvableFullTaskIsReportedAsSuch) {
+  LiftedTask task = maze(
+      "#######\n"
+      "#>.#.G#\n"
+      "#######\n"
+      "#######\n"
+      "#######\n"
+      "#######\n"
+      "#######\n");
+  for (Method m : {Method::kPure, Method::kPloi, Method::kFlax}) {
+    MethodOptions options = options_for(m);
+    options.scorer = scorer({});
+    MethodResult result = run_method(task, options);
+    EXPECT_EQ(result.status, SearchStatus::kUnsolvable) << to_string(m);
+    EXPECT_FALSE(result.plan.has_value());
+  }
+}
+
+TEST(Methods, BudgetIsHonoured) {
+  // A hard 10x10 task with a budget far too small to solve it: every method stops on time.
+  LiftedTask task = load_task(std::string(FLAX_SHARED_DIR) + "/reference/domains/mazenamo.pddl",
+                              std::string(FLAX_SHARED_DIR) +
+                                  "/reference/mazenamo/10x10_expert/mazenamo_problem_0.pddl");
+  for (Method m : {Method::kPure, Method::kFlax}) {
+    MethodOptions options = options_for(m);
+    options.scorer = scorer({});
+    options.time_limit = 0.3;
+    auto start = std::chrono::steady_clock::now();
+    MethodResult result = run_method(task, options);
+    double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (result.status != SearchStatus::kSolved) {
+      EXPECT_EQ(result.status, SearchStatus::kTimeLimit);
+    }
+    // Generous against a loaded machine and sanitizer builds; the contract is a few ms.
+    EXPECT_LT(took, 0.3 + 0.25) << to_string(m);
+  }
+}
+
+TEST(Methods, PaperFaithfulStepBoundaries) {
+  // No fallback, budget 1.2 s on a task PLOI cannot solve in its slice: the relax step starts
+  // once step 1's slice (B/6) is over, and the last step once B/2 is over or the rough plan exists.
+  LiftedTask task = load_task(std::string(FLAX_SHARED_DIR) + "/reference/domains/mazenamo.pddl",
+                              std::string(FLAX_SHARED_DIR) +
+                                  "/reference/mazenamo/10x10_expert/mazenamo_problem_0.pddl");
+  MethodOptions options = options_for(Method::kFlax);
+  options.fallback = false;
+  options.time_limit = 1.2;
+  // Only goal objects and the robot pass step 1: its tasks are tiny and keep failing.
+  options.scorer = [](const LiftedTask& t) {
+    std::vector<double> s(t.num_objects(), 0.0);
+    s[*t.find_object("r")] = 0.99;
+    return s;
+  };
+  MethodResult result = run_method(task, options);
+  for (const StepReport& step : result.steps) {
+    if (step.step == "ploi") {
+      EXPECT_LT(step.started_at, 1.2 / 6 + 0.02);
+    }
+    if (step.step == "relax") {
+      EXPECT_LT(step.started_at + step.seconds, 1.2 / 2 + 0.1);
+    }
+  }
+  EXPECT_LT(result.seconds, 1.2 + 0.25);
+}
+
+TEST(Methods, Deterministic) {
+  LiftedTask task = maze(kHeavyPocket);
+  MethodOptions options = options_for(Method::kFlax);
+  options.scorer = scorer({});
+  MethodResult a = run_method(task, options);
+  MethodResult b = run_method(task, options);
+  ASSERT_TRUE(a.plan && b.plan);
+  EXPECT_EQ(*a.plan, *b.plan);
+}
+
+TEST(Methods, UnknownMethodNameIsAUsageError) {
+  EXPECT_THROW(parse_method("magic"), FlaxError);
+  EXPECT_EQ(parse_method("ploi+comp"), Method::kPloiComp);
+}
+
+}  // namespace
+}  // namespace flax
