@@ -97,7 +97,7 @@ foreach(dir ${FLAX_TEST_DIRS})
       target_compile_definitions(test_${room} PRIVATE
         FLAX_SHARED_DIR="${FLAX_SHARED_DIR}" FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
         FLAX_BINARY="$<TARGET_FILE:flax>")
-      if(room STREQUAL "cli")
+      if(room MATCHES "^cli")
         add_dependencies(test_${room} flax)
       endif()
       gtest_discover_tests(test_${room} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60

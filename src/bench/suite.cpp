@@ -3,7 +3,6 @@
 #include <cctype>
 #include <charconv>
 #include <filesystem>
-#include <regex>
 
 #include "flax/bench.hpp"
 #include "flax/errors.hpp"
@@ -42,13 +41,19 @@ bool natural_less(std::string_view a, std::string_view b) {
 }
 
 std::optional<double> budget_from_name(std::string_view name) {
-  static const std::regex size_pattern("(^|[^0-9])(10x10|12x12|15x15)([^0-9]|$)");
-  std::string text(name);
-  std::smatch match;
-  if (!std::regex_search(text, match, size_pattern)) return std::nullopt;
-  if (match[2] == "10x10") return 5.0;
-  if (match[2] == "12x12") return 20.0;
-  return 40.0;
+  // A hand scan rather than std::regex: g++ 12 warns falsely inside <regex> under sanitizers.
+  auto is_digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  const std::pair<std::string_view, double> sizes[] = {{"10x10", 5.0}, {"12x12", 20.0},
+                                                       {"15x15", 40.0}};
+  for (const auto& [size, budget] : sizes) {
+    for (size_t at = name.find(size); at != std::string_view::npos; at = name.find(size, at + 1)) {
+      bool clean_start = at == 0 || !is_digit(name[at - 1]);
+      size_t after = at + size.size();
+      bool clean_end = after == name.size() || !is_digit(name[after]);
+      if (clean_start && clean_end) return budget;
+    }
+  }
+  return std::nullopt;
 }
 
 Suite discover_suite(const std::string& dir, const std::string& domain_path, int first) {

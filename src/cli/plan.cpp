@@ -1,9 +1,8 @@
 // `flax plan DOMAIN PROBLEM`: load, ground, search, validate, print.
 //
-// The work is split so that a methods layer can take over: plan_symbolically() is the whole
-// "ground, search, map back, validate" pipeline on one LiftedTask and returns a PlanOutcome;
-// everything around it (options, output, statistics, exit codes) only reads PlanOutcome. A
-// `--method` option replaces that one call.
+// The planning itself is the methods layer's (include/flax/methods.hpp): plan_with_method() runs
+// the chosen method (pure: the full task) and returns a PlanOutcome; everything around it
+// (options, output, statistics, exit codes) only reads PlanOutcome.
 //
 // Exit codes (docs/exit-codes.md): 0 plan found, 11 proven unsolvable (by grounding or search),
 // 12 search stopped without proof (open list exhausted with unreliable dead ends, or the node
@@ -24,6 +23,9 @@
 #include "flax/deadline.hpp"
 #include "flax/errors.hpp"
 #include "flax/ground_task.hpp"
+#include "flax/learn.hpp"
+#include "flax/methods.hpp"
+#include "flax/rules.hpp"
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
 #include "flax/search.hpp"
@@ -43,6 +45,12 @@ struct PlanOptions {
   std::string plan_file;
   std::string stats_json;
   bool quiet = false;
+  std::string method;  // empty: flax where the domain ships a model and rules, else pure
+  std::string model;
+  std::string relax_rules;
+  std::string comp_rules;
+  bool no_fallback = false;
+  bool explain = false;
 };
 
 // What one planning call produced; the only thing the reporting code reads.
@@ -55,6 +63,8 @@ struct PlanOutcome {
   bool grounded = false;
   SearchStats search;
   std::string detail;             // e.g. why grounding proved the task unsolvable
+  std::string method = "pure";
+  std::vector<StepReport> steps;  // one per planning attempt
 };
 
 ExitCode exit_code_for(SearchStatus status) {
@@ -69,51 +79,119 @@ ExitCode exit_code_for(SearchStatus status) {
   return ExitCode::kInternal;
 }
 
-// Ground `task`, search it, map the operators back to lifted steps and validate the plan.
-PlanOutcome plan_symbolically(const LiftedTask& task, const PlanOptions& options,
-                              const Deadline& deadline) {
-  PlanOutcome outcome;
-  GroundingResult grounding = ground(task, deadline);
-  outcome.grounding = grounding.stats;
-  outcome.grounded = true;
-  if (grounding.status == GroundingStatus::kUnsolvable) {
-    outcome.status = to_string(SearchStatus::kUnsolvable);
-    outcome.exit_code = ExitCode::kUnsolvable;
-    outcome.detail = "grounding proved the task unsolvable: " + grounding.reason;
-    return outcome;
-  }
-  if (grounding.status == GroundingStatus::kTimeLimit) {
-    outcome.status = to_string(SearchStatus::kTimeLimit);
-    outcome.exit_code = ExitCode::kOutOfTime;
-    outcome.detail = "time limit reached while grounding";
-    return outcome;
-  }
+// Everything a method needs besides the task: the model and the rules, explicit or the defaults
+// shipped for the task's domain.
+struct MethodInputs {
+  Method method = Method::kPure;
+  std::optional<ImportanceModel> model;
+  std::optional<RelaxationRules> relaxation;
+  std::optional<ComplementaryRules> complementary;
+};
 
-  SearchOptions search_options;
-  search_options.engine = options.engine;
-  search_options.deadline = deadline;
-  search_options.memory_limit_mb = options.memory_limit_mb;
-  search_options.node_limit = options.node_limit;
-  const SearchResult result = run_search(grounding.task, search_options);
-  outcome.search = result.stats;
+MethodInputs method_inputs(const PlanOptions& options, const LiftedTask& task) {
+  MethodInputs inputs;
+  const std::string& domain = task.domain->name;
+  std::string model_path = options.model;
+  std::string relax_path = options.relax_rules;
+  std::string comp_path = options.comp_rules;
+  if (model_path.empty()) model_path = default_model_path(domain).value_or("");
+  if (relax_path.empty()) relax_path = default_relaxation_rules_path(domain).value_or("");
+  if (comp_path.empty()) comp_path = default_complementary_rules_path(domain).value_or("");
+  if (options.method.empty()) {
+    bool shipped = !model_path.empty() && !relax_path.empty() && !comp_path.empty();
+    inputs.method = shipped ? Method::kFlax : Method::kPure;
+  } else {
+    inputs.method = parse_method(options.method);
+  }
+  const Method m = inputs.method;
+  auto require = [&](const std::string& path, const char* what, const char* flag) {
+    if (path.empty()) {
+      throw FlaxError(ExitCode::kUsage,
+                      fmt::format("flax plan: method {} needs {} and domain '{}' ships none; "
+                                  "give {}", to_string(m), what, domain, flag));
+    }
+  };
+  if (m != Method::kPure) {
+    require(model_path, "an importance model", "--model");
+    inputs.model = ImportanceModel::load(model_path, domain);
+  }
+  if (m == Method::kPloiRelax || m == Method::kFlax) {
+    require(relax_path, "relaxation rules", "--relax-rules");
+    inputs.relaxation = RelaxationRules::load(relax_path, *task.domain);
+  }
+  if (m == Method::kPloiComp || m == Method::kFlax) {
+    require(comp_path, "complementary rules", "--comp-rules");
+    inputs.complementary = ComplementaryRules::load(comp_path, *task.domain);
+  }
+  return inputs;
+}
+
+// Runs the chosen method. Its plan has been validated on the full task by the methods layer;
+// it is validated once more here, since a wrong plan must never reach the user.
+PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
+                             const MethodInputs& inputs, const Deadline& deadline) {
+  MethodOptions method_options;
+  method_options.method = inputs.method;
+  method_options.engine = options.engine;
+  // The budget covers the whole call: the method gets what parsing and loading left of it.
+  method_options.time_limit =
+      deadline.unlimited() ? 0.0 : std::max(deadline.remaining_seconds(), 1e-6);
+  method_options.memory_limit_mb = options.memory_limit_mb;
+  method_options.node_limit = options.node_limit;
+  method_options.fallback = !options.no_fallback;
+  method_options.model = inputs.model ? &*inputs.model : nullptr;
+  method_options.relaxation_rules = inputs.relaxation ? &*inputs.relaxation : nullptr;
+  method_options.complementary_rules = inputs.complementary ? &*inputs.complementary : nullptr;
+  MethodResult result = run_method(task, method_options);
+
+  PlanOutcome outcome;
+  outcome.method = to_string(inputs.method);
   outcome.status = to_string(result.status);
   outcome.exit_code = exit_code_for(result.status);
-  if (result.status != SearchStatus::kSolved) return outcome;
-
-  Plan plan;
-  for (int32_t op : result.plan) {
-    const GroundOperator& ground_op = grounding.task.operators[op];
-    plan.steps.push_back(PlanStep{ground_op.action, ground_op.args});
+  for (const StepReport& step : result.steps) {
+    outcome.grounding = step.grounding;
+    outcome.grounded = true;
+    outcome.search.expansions += step.search.expansions;
+    outcome.search.evaluations += step.search.evaluations;
+    outcome.search.generated += step.search.generated;
+    outcome.search.registered_states += step.search.registered_states;
+    outcome.search.seconds += step.search.seconds;
+    outcome.search.state_bytes = step.search.state_bytes;
   }
-  const ValidationResult validation = validate(task, plan);
-  if (!validation.valid) {
-    throw FlaxError(ExitCode::kInternal,
-                    "flax: internal error: the " + options.engine +
-                        " plan failed validation: " + validation.message);
+  outcome.steps = std::move(result.steps);
+  if (result.status == SearchStatus::kSolved && result.plan) {
+    const ValidationResult validation = validate(task, *result.plan);
+    if (!validation.valid) {
+      throw FlaxError(ExitCode::kInternal, "flax: internal error: the " + outcome.method +
+                                               " plan failed validation: " + validation.message);
+    }
+    outcome.plan = std::move(result.plan);
+    outcome.plan_cost = validation.cost;
   }
-  outcome.plan = std::move(plan);
-  outcome.plan_cost = validation.cost;
   return outcome;
+}
+
+void print_explanation(const PlanOutcome& outcome, const LiftedTask& task) {
+  std::string text = fmt::format("method {} on {} objects\n", outcome.method, task.num_objects());
+  for (size_t i = 0; i < outcome.steps.size(); ++i) {
+    const StepReport& step = outcome.steps[i];
+    text += fmt::format("step {}: {:<10} objects {:>5}", i + 1, step.step, step.objects);
+    if (step.threshold) text += fmt::format("  threshold {:.4f}", *step.threshold);
+    text += fmt::format("  at {:.3f} s  took {:.3f} s (grounding {:.3f} s)  {}{}\n",
+                        step.started_at, step.seconds, step.ground_seconds, to_string(step.status),
+                        step.status == SearchStatus::kSolved
+                            ? (step.plan_valid_on_full ? ", plan valid on the full task"
+                                                       : ", plan NOT valid on the full task")
+                            : "");
+    if (!step.added.empty()) {
+      text += fmt::format("  added {}:", step.added.size());
+      for (const AddedObject& added : step.added) {
+        text += fmt::format(" {} ({})", added.name, added.reason);
+      }
+      text += "\n";
+    }
+  }
+  std::fputs(text.c_str(), stderr);
 }
 
 nlohmann::json stats_json(const PlanOptions& options, const PlanOutcome& outcome,
@@ -121,7 +199,7 @@ nlohmann::json stats_json(const PlanOptions& options, const PlanOutcome& outcome
   nlohmann::json json;
   json["status"] = outcome.status;
   json["exit_code"] = static_cast<int>(outcome.exit_code);
-  json["method"] = "pure";
+  json["method"] = outcome.method;
   json["search"] = options.engine;
   json["time_limit"] = std::isinf(options.time_limit) ? nlohmann::json(nullptr)
                                                       : nlohmann::json(options.time_limit);
@@ -133,13 +211,23 @@ nlohmann::json stats_json(const PlanOptions& options, const PlanOutcome& outcome
   json["plan_valid"] = outcome.plan.has_value();
   json["peak_memory_kb"] = process_peak_memory_kb();
   json["objects_total"] = task ? task->num_objects() : 0;
-  const double step_seconds = outcome.grounding.seconds + outcome.search.seconds;
-  json["steps"] = nlohmann::json::array(
-      {{{"step", "full"},
-        {"objects", task ? task->num_objects() : 0},
-        {"threshold", nullptr},
-        {"seconds", step_seconds},
-        {"status", outcome.status}}});
+  json["steps"] = nlohmann::json::array();
+  for (const StepReport& step : outcome.steps) {
+    nlohmann::json added = nlohmann::json::array();
+    for (const AddedObject& a : step.added) added.push_back({{"name", a.name}, {"reason", a.reason}});
+    json["steps"].push_back({{"step", step.step},
+                             {"objects", step.objects},
+                             {"threshold", step.threshold ? nlohmann::json(*step.threshold)
+                                                          : nlohmann::json(nullptr)},
+                             {"started_at", step.started_at},
+                             {"seconds", step.seconds},
+                             {"ground_seconds", step.ground_seconds},
+                             {"status", to_string(step.status)},
+                             {"plan_valid_on_full", step.plan_valid_on_full},
+                             {"operators", step.grounding.operators},
+                             {"expansions", step.search.expansions},
+                             {"added", added}});
+  }
   json["grounding"] = {{"atoms", outcome.grounding.reachable_atoms},
                        {"static_atoms", outcome.grounding.static_atoms},
                        {"operators", outcome.grounding.operators},
@@ -203,7 +291,8 @@ int run_plan(const PlanOptions& options) {
                                             "' (expected one of: " + fmt::format("{}", fmt::join(engines, ", ")) + ")");
     }
     task = load_task(options.domain, options.problem);
-    outcome = plan_symbolically(*task, options, deadline);
+    const MethodInputs inputs = method_inputs(options, *task);
+    outcome = plan_with_method(*task, options, inputs, deadline);
   } catch (const FlaxError& error) {
     if (!options.stats_json.empty()) {
       outcome.status = "error";
@@ -226,6 +315,7 @@ int run_plan(const PlanOptions& options) {
       write_text_file(options.plan_file, text);
     }
   }
+  if (options.explain) print_explanation(outcome, *task);
   if (!options.quiet) print_statistics(outcome, total_seconds);
   if (!options.stats_json.empty()) {
     write_text_file(options.stats_json,
@@ -252,7 +342,20 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--stats-json", options->stats_json,
                  "write statistics as JSON (docs/stats-json.md)");
   app.add_flag("-q,--quiet", options->quiet, "no statistics on stderr");
+  app.add_option("--method", options->method,
+                 "flax, ploi, ploi+comp, ploi+relax or pure (default: flax where the domain ships "
+                 "a model and rules, else pure; docs/methods.md)");
+  app.add_option("--model", options->model, "importance model (default: data/models/DOMAIN.json)");
+  app.add_option("--relax-rules", options->relax_rules,
+                 "relaxation rules (default: data/rules/DOMAIN_relaxation_rules_1.json)");
+  app.add_option("--comp-rules", options->comp_rules,
+                 "complementary rules (default: data/rules/DOMAIN_complementary_rules.json)");
+  app.add_flag("--no-fallback", options->no_fallback,
+               "paper-faithful: never fall back to the full task when a method would give up");
+  app.add_flag("--explain", options->explain,
+               "per step: object count, what was added and why, time, planner status");
   app.footer(
+      "Methods: see docs/methods.md. "
       "Exit codes: 0 plan found, 11 proven unsolvable, 12 stopped without proof (exhausted or "
       "node limit), 22 out of memory, 23 out of time, 33 malformed input, 34 unsupported PDDL, "
       "35 internal error (docs/exit-codes.md).");

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -181,15 +182,14 @@ SolveRun solve_for_dataset(const LiftedTask& task, const std::string& engine, do
 }
 
 std::array<double, 3> default_thresholds(int size) {
-  // Calibrated on 10 x 10 (docs/mazenamo.md); larger mazes scale with the number of cells, which
-  // is how grounding and the search frontier grow.
-  const std::array<double, 3> base = {0.05, 0.15, 0.5};
-  double scale = (double(size) * size) / 100.0;
-  if (scale < 1) scale = 1;
+  // Geometric midpoints between the median solve times of the reference 10 x 10 levels
+  // (docs/mazenamo.md); larger mazes scale with the number of cells, as grounding does.
+  const std::array<double, 3> base = {0.3, 0.75, 5.0};
+  double scale = std::max(1.0, (double(size) * size) / 100.0);
   return {base[0] * scale, base[1] * scale, base[2] * scale};
 }
 
-double default_cap(int size) { return std::max(5.0, 10.0 * (double(size) * size) / 100.0); }
+double default_cap(int size) { return 60.0 * std::max(1.0, (double(size) * size) / 100.0); }
 
 double default_min_seconds(int /*size*/) { return 0.0; }
 

@@ -99,7 +99,9 @@ TEST_F(CliBench, RunsResumesAndReports) {
     EXPECT_EQ(row.suite, "walk_suite");
     EXPECT_EQ(row.budget, 2);
     EXPECT_EQ(row.solved, row.method == "fast") << row.status << " " << row.error;
-    if (row.solved) EXPECT_EQ(row.plan_length, 2);
+    if (row.solved) {
+      EXPECT_EQ(row.plan_length, 2);
+    }
   }
   Result again = run_shell(bench("--method fast slow --out " + out));
   EXPECT_EQ(again.exit_code, 0) << again.output;
