@@ -150,3 +150,5 @@ void BM_RestrictSyntheticMazenamo(benchmark::State& state) {
 BENCHMARK(BM_RestrictSyntheticMazenamo)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+BENCHMARK_MAIN();
