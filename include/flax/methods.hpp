@@ -81,6 +81,7 @@ struct StepReport {
   SearchStatus status = SearchStatus::kTimeLimit;
   bool plan_valid_on_full = false;  // solved attempts: did the plan hold on the full task
   std::vector<AddedObject> added;   // objects new in this attempt's set, with why
+  std::string detail;               // e.g. the goal atom grounding found unreachable
   GroundingStats grounding;
   SearchStats search;
 };
@@ -108,6 +109,7 @@ struct AttemptResult {
   GroundingStats grounding;
   SearchStats search;
   double seconds = 0.0;
+  std::string detail;  // e.g. why grounding proved the subtask unsolvable
 };
 // `search` gives the engine and the memory and node limits; its deadline is replaced by `deadline`.
 AttemptResult plan_attempt(const LiftedTask& subtask, const LiftedTask* full,

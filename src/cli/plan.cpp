@@ -157,6 +157,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
     outcome.search.registered_states += step.search.registered_states;
     outcome.search.seconds += step.search.seconds;
     outcome.search.state_bytes = step.search.state_bytes;
+    if (result.status == SearchStatus::kUnsolvable) outcome.detail = step.detail;
   }
   outcome.steps = std::move(result.steps);
   if (result.status == SearchStatus::kSolved && result.plan) {

@@ -32,6 +32,7 @@ AttemptResult plan_attempt(const LiftedTask& subtask, const LiftedTask* full,
   result.grounding = grounded.stats;
   if (grounded.status == GroundingStatus::kUnsolvable) {
     result.status = SearchStatus::kUnsolvable;
+    result.detail = "grounding proved the task unsolvable: " + grounded.reason;
     result.seconds = seconds_since(start);
     return result;
   }

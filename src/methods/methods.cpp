@@ -172,6 +172,7 @@ class MethodRun {
     report.seconds = elapsed() - report.started_at;
     report.ground_seconds = outcome.grounding.seconds;
     report.status = outcome.status;
+    report.detail = outcome.detail;
     report.grounding = outcome.grounding;
     report.search = outcome.search;
     report.plan_valid_on_full = outcome.plan_on_full.has_value();

@@ -237,7 +237,11 @@ TEST_F(PlanCommand, ExitCodes) {
   CommandResult r = run_flax("plan " + domain + " " + backwards + " --stats-json " + path("s.json"));
   EXPECT_EQ(r.exit_code, 11);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(nlohmann::json::parse(std::ifstream(path("s.json")))["status"], "unsolvable");
+  const nlohmann::json unsolvable = nlohmann::json::parse(std::ifstream(path("s.json")));
+  EXPECT_EQ(unsolvable["status"], "unsolvable");
+  EXPECT_NE(unsolvable.value("detail", "").find("grounding proved the task unsolvable: goal atom"),
+            std::string::npos)
+      << unsolvable.dump();
 
   const std::string problem = write("p.pddl", corridor_problem("c0", "c3"));
   EXPECT_EQ(run_flax("plan " + domain + " " + problem + " --search astar-magic").exit_code, 2);
