@@ -22,7 +22,7 @@ case "$source" in
   generated)
     data="$root/build/default-model-data"
     "$flax" mazenamo generate --size 10 --count 3000 --seed 20240501 --out "$data" \
-      --quota 200 0 0 0
+      --quota 200,0,0,0
     problems="$data/easy"
     ;;
   *)

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -72,22 +73,28 @@ struct Outcome {
   std::string plan_text;       // IPC format, when solved
 };
 
+// `solve_cap` <= `cap`: where every level from some k up has its quota filled, a maze slower
+// than level k's lower boundary could only be over quota, so its search stops there.
 Outcome solve_maze(const DatasetOptions& options, const std::array<double, 3>& thresholds,
-                   double cap, double min_seconds, uint64_t seed) {
+                   double cap, double solve_cap, double min_seconds, uint64_t seed) {
   Outcome outcome;
   outcome.map = mazenamo::generate({.size = options.size}, seed);
   if (!options.solve) {
     outcome.verdict = Verdict::kGenerated;
     return outcome;
   }
-  SolveRun run = solve_for_dataset(mazenamo::task_from_map(outcome.map), options.engine, cap,
-                                   options.memory_limit_mb);
+  SolveRun run = solve_for_dataset(mazenamo::task_from_map(outcome.map), options.engine,
+                                   solve_cap, options.memory_limit_mb);
   outcome.seconds = run.seconds;
   outcome.expansions = run.expansions;
   outcome.plan_length = run.plan_length;
   outcome.plan_text = std::move(run.plan_text);
   if (run.status == "unsolved") {
     outcome.verdict = Verdict::kUnsolved;
+    return outcome;
+  }
+  if (solve_cap < cap && (run.status != "solved" || outcome.seconds >= solve_cap)) {
+    outcome.verdict = Verdict::kOverQuota;
     return outcome;
   }
   if (run.status != "solved" || outcome.seconds > cap) {
@@ -308,6 +315,19 @@ DatasetSummary build_dataset(const DatasetOptions& options, std::ostream* progre
   std::map<int64_t, Outcome> finished;
   std::atomic<int64_t> next_index{0};
   std::atomic<bool> stop{all_full()};
+  // Which levels' quotas are filled, for the workers (summary belongs to this thread).
+  std::array<std::atomic<bool>, 4> level_full{};
+  auto publish_full_levels = [&] {
+    for (int level = 0; level < 4; ++level) level_full[level] = options.solve && quota_full(level);
+  };
+  publish_full_levels();
+  auto solve_cap = [&] {
+    double result = cap;
+    for (int level = 3; level >= 1 && level_full[level].load(); --level) {
+      result = std::min(result, thresholds[level - 1]);
+    }
+    return result;
+  };
   std::exception_ptr failure;
   auto worker = [&] {
     for (;;) {
@@ -316,7 +336,7 @@ DatasetSummary build_dataset(const DatasetOptions& options, std::ostream* progre
       if (resumed.count(index)) continue;
       Outcome outcome;
       try {
-        outcome = solve_maze(options, thresholds, cap, min_seconds,
+        outcome = solve_maze(options, thresholds, cap, solve_cap(), min_seconds,
                              mazenamo::maze_seed(options.seed, static_cast<uint64_t>(index)));
       } catch (...) {
         std::lock_guard lock(mutex);
@@ -402,6 +422,7 @@ DatasetSummary build_dataset(const DatasetOptions& options, std::ostream* progre
                             outcome.seconds, outcome.plan_length, outcome.expansions);
     manifest.flush();
     count_verdict(verdict);
+    publish_full_levels();
     ++solved_now;
     report(false);
     if (all_full()) {

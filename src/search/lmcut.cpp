@@ -85,6 +85,9 @@ class LmCutHeuristic final : public Heuristic {
     op_value_.resize(ops);
     unsatisfied_.resize(ops);
     supporter_.resize(ops);
+    next_supported_.resize(ops);
+    prev_supported_.resize(ops);
+    first_supported_.resize(props);
     hmax_.resize(props);
     zone_.resize(props);
     state_props_.reserve(task.variables.size() + 1);
@@ -126,6 +129,26 @@ class LmCutHeuristic final : public Heuristic {
     }
   }
 
+  void link_supporter(int32_t op, int32_t prop) {
+    supporter_[op] = prop;
+    const int32_t head = first_supported_[prop];
+    next_supported_[op] = head;
+    prev_supported_[op] = -1;
+    if (head >= 0) prev_supported_[head] = op;
+    first_supported_[prop] = op;
+  }
+
+  void unlink_supporter(int32_t op) {
+    const int32_t prev = prev_supported_[op];
+    const int32_t next = next_supported_[op];
+    if (prev >= 0) {
+      next_supported_[prev] = next;
+    } else {
+      first_supported_[supporter_[op]] = next;
+    }
+    if (next >= 0) prev_supported_[next] = prev;
+  }
+
   // h^max from scratch with original costs. An operator's supporter is the precondition reached
   // last, which under Dijkstra order is one of maximal h^max.
   void compute_hmax() {
@@ -133,6 +156,7 @@ class LmCutHeuristic final : public Heuristic {
     std::copy(relaxed_.cost.begin(), relaxed_.cost.end(), cost_.begin());
     std::fill(op_value_.begin(), op_value_.end(), kInfinity);
     std::fill(supporter_.begin(), supporter_.end(), -1);
+    std::fill(first_supported_.begin(), first_supported_.end(), -1);
     for (int32_t o = 0; o < ops; ++o) {
       unsatisfied_[o] = relaxed_.pre_begin[o + 1] - relaxed_.pre_begin[o];
     }
@@ -148,7 +172,7 @@ class LmCutHeuristic final : public Heuristic {
       for (int32_t i = relaxed_.pre_of_begin[prop]; i < relaxed_.pre_of_begin[prop + 1]; ++i) {
         int32_t op = relaxed_.pre_of[i];
         if (--unsatisfied_[op] == 0) {
-          supporter_[op] = prop;
+          link_supporter(op, prop);
           op_value_[op] = value + cost_[op];
           relax_effects(op);
         }
@@ -190,9 +214,7 @@ class LmCutHeuristic final : public Heuristic {
     while (!stack_.empty()) {
       int32_t prop = stack_.back();
       stack_.pop_back();
-      for (int32_t i = relaxed_.pre_of_begin[prop]; i < relaxed_.pre_of_begin[prop + 1]; ++i) {
-        int32_t op = relaxed_.pre_of[i];
-        if (supporter_[op] != prop) continue;
+      for (int32_t op = first_supported_[prop]; op >= 0; op = next_supported_[op]) {
         const int32_t eff_begin = relaxed_.eff_begin[op];
         const int32_t eff_end = relaxed_.eff_begin[op + 1];
         bool crosses = false;
@@ -229,9 +251,8 @@ class LmCutHeuristic final : public Heuristic {
     while (!queue_.empty()) {
       auto [value, prop] = queue_.pop();
       if (value > hmax_[prop]) continue;
-      for (int32_t i = relaxed_.pre_of_begin[prop]; i < relaxed_.pre_of_begin[prop + 1]; ++i) {
-        int32_t op = relaxed_.pre_of[i];
-        if (supporter_[op] != prop) continue;
+      for (int32_t op = first_supported_[prop], next = 0; op >= 0; op = next) {
+        next = next_supported_[op];
         int32_t best = prop;
         int64_t best_value = value;
         for (int32_t k = relaxed_.pre_begin[op]; k < relaxed_.pre_begin[op + 1]; ++k) {
@@ -241,7 +262,10 @@ class LmCutHeuristic final : public Heuristic {
             best = pre;
           }
         }
-        supporter_[op] = best;
+        if (best != prop) {
+          unlink_supporter(op);
+          link_supporter(op, best);
+        }
         int64_t new_value = best_value + cost_[op];
         if (new_value < op_value_[op]) {
           op_value_[op] = new_value;
@@ -257,6 +281,12 @@ class LmCutHeuristic final : public Heuristic {
   std::vector<int64_t> op_value_;  // h^max of the supporter plus the current cost
   std::vector<int32_t> unsatisfied_;
   std::vector<int32_t> supporter_;  // -1 while the operator is unreached
+  // The operators each proposition supports, as intrusive doubly linked lists: the cut search
+  // and the h^max repair follow justification-graph edges, and walking these lists visits each
+  // edge once instead of every operator the proposition is a precondition of.
+  std::vector<int32_t> first_supported_;  // per proposition, -1 for none
+  std::vector<int32_t> next_supported_;   // per operator
+  std::vector<int32_t> prev_supported_;   // per operator, -1 at a list's head
   std::vector<int64_t> hmax_;
   std::vector<uint8_t> zone_;
   std::vector<int32_t> state_props_;

@@ -173,6 +173,42 @@ TEST_F(FlaxMazenamo, GenerateSolvesSortsAndResumes) {
   EXPECT_GT(kept, 0);
 }
 
+TEST_F(FlaxMazenamo, GenerateOnlyEasyStopsAtTheQuota) {
+  // Only easy mazes wanted: a slower maze is over quota (its search stops at the easy boundary),
+  // nothing lands in the other levels, and the run ends once two easy mazes are kept.
+  std::string out = path("easy-only");
+  ASSERT_EQ(flax("mazenamo generate --size 7 --seed 5 --jobs 2 --quiet --count 200 --out " +
+                 quote(out) + " --thresholds 0.01,0.02,0.05 --cap 5 --quota 2,0,0,0"),
+            0)
+      << err_;
+  std::istringstream manifest(slurp(out + "/manifest.tsv"));
+  std::string line;
+  int easy = 0, decided = 0;
+  while (std::getline(manifest, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    int index;
+    std::string seed, verdict;
+    fields >> index >> seed >> verdict;
+    ++decided;
+    EXPECT_TRUE(verdict == "easy" || verdict == "over-quota" || verdict == "trivial" ||
+                verdict == "unsolved")
+        << line;
+    if (verdict == "easy") ++easy;
+  }
+  EXPECT_EQ(easy, 2);
+  EXPECT_LT(decided, 200);
+  for (const char* level : {"medium", "hard", "expert"}) {
+    int files = 0;
+    if (std::filesystem::exists(out + "/" + level)) {
+      for (const auto& entry : std::filesystem::directory_iterator(out + "/" + level)) {
+        files += entry.path().extension() == ".map";
+      }
+    }
+    EXPECT_EQ(files, 0) << level;
+  }
+}
+
 // A decoded PNG file; pixel() is 0xRRGGBB.
 class Png {
  public:
