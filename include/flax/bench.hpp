@@ -27,13 +27,14 @@
 #include <string_view>
 #include <vector>
 
+#include "flax/names.hpp"
+
 namespace flax::bench {
 
 // ---------------------------------------------------------------------------------------------
 // Suites and the list of runs.
 
-// "a2" < "a10": digit runs compare by value, everything else byte-wise.
-bool natural_less(std::string_view a, std::string_view b);
+using flax::natural_less;  // flax/names.hpp
 
 // The paper's budgets by maze size found in a suite folder's name: 10x10 -> 5 s, 12x12 -> 20 s,
 // 15x15 -> 40 s. nullopt when the name carries none of them.

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "flax/errors.hpp"
+#include "flax/names.hpp"
 #include "ground/atom_table.hpp"
 #include "ground/invariants.hpp"
 #include "ground/reachability.hpp"
@@ -52,34 +53,6 @@ Rows invert(const Rows& source, size_t num_atoms, const std::vector<uint8_t>& al
 
 bool contains(std::span<const int32_t> sorted, int32_t value) {
   return std::binary_search(sorted.begin(), sorted.end(), value);
-}
-
-// Names compared with digit runs as numbers (p2 < p10), then plainly, so the order is total.
-bool natural_less(std::string_view a, std::string_view b) {
-  size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    const bool da = a[i] >= '0' && a[i] <= '9';
-    const bool db = b[j] >= '0' && b[j] <= '9';
-    if (da && db) {
-      size_t ei = i, ej = j;
-      while (ei < a.size() && a[ei] >= '0' && a[ei] <= '9') ++ei;
-      while (ej < b.size() && b[ej] >= '0' && b[ej] <= '9') ++ej;
-      size_t si = i, sj = j;
-      while (si + 1 < ei && a[si] == '0') ++si;
-      while (sj + 1 < ej && b[sj] == '0') ++sj;
-      if (ei - si != ej - sj) return ei - si < ej - sj;
-      const int c = a.substr(si, ei - si).compare(b.substr(sj, ej - sj));
-      if (c != 0) return c < 0;
-      i = ei;
-      j = ej;
-      continue;
-    }
-    if (a[i] != b[j]) return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[j]);
-    ++i;
-    ++j;
-  }
-  if ((a.size() - i) != (b.size() - j)) return a.size() - i < b.size() - j;
-  return a < b;
 }
 
 class Grounder {

@@ -17,6 +17,7 @@
 
 #include "flax/deadline.hpp"
 #include "flax/errors.hpp"
+#include "flax/names.hpp"
 #include "flax/ground_task.hpp"
 #include "flax/pddl.hpp"
 #include "flax/search.hpp"
@@ -248,7 +249,8 @@ std::vector<std::string> problem_files(const std::vector<std::string>& paths) {
       if (name.find("domain") != std::string::npos) continue;
       found.push_back(entry.path().string());
     }
-    std::sort(found.begin(), found.end());
+    std::sort(found.begin(), found.end(),
+              [](const std::string& a, const std::string& b) { return natural_less(a, b); });
     files.insert(files.end(), found.begin(), found.end());
   }
   return files;
