@@ -10,25 +10,103 @@
 namespace flax::search {
 namespace {
 
-// Per-proposition label bitsets in one flat array.
+// Per-proposition label bitsets in one flat array, over a universe of candidate facts: the
+// label equations commute with intersecting every label with a fixed set, so labels restricted to
+// the candidates are exact there. Only facts that can be landmarks are ever asked about, and
+// every landmark lies in the candidates (see relaxed_plan_facts), so a 15 x 15 maze's labels
+// are a few words wide instead of thousands of bits.
 class Labels {
  public:
-  Labels(int32_t num_props, int32_t num_bits)
-      : words_((num_bits + 63) / 64), bits_(static_cast<size_t>(num_props) * words_, 0) {}
+  Labels(int32_t num_props, const std::vector<int32_t>& universe)
+      : bit_of_(static_cast<size_t>(num_props), -1),
+        words_((static_cast<int32_t>(universe.size()) + 63) / 64),
+        bits_(static_cast<size_t>(num_props) * words_, 0) {
+    for (size_t i = 0; i < universe.size(); ++i) bit_of_[universe[i]] = static_cast<int32_t>(i);
+  }
 
   uint64_t* row(int32_t prop) { return bits_.data() + static_cast<size_t>(prop) * words_; }
   const uint64_t* row(int32_t prop) const {
     return bits_.data() + static_cast<size_t>(prop) * words_;
   }
-  bool test(int32_t prop, int32_t bit) const { return (row(prop)[bit >> 6] >> (bit & 63)) & 1U; }
+  int32_t bit_of(int32_t fact) const { return bit_of_[fact]; }
+  bool test(int32_t prop, int32_t fact) const {
+    const int32_t bit = bit_of_[fact];
+    return bit >= 0 && ((row(prop)[bit >> 6] >> (bit & 63)) & 1U);
+  }
   int32_t words() const { return words_; }
 
  private:
+  std::vector<int32_t> bit_of_;  // per proposition: its bit, -1 outside the universe
   int32_t words_;
   std::vector<uint64_t> bits_;
 };
 
 inline void set_bit(uint64_t* row, int32_t bit) { row[bit >> 6] |= uint64_t{1} << (bit & 63); }
+
+// The initial facts and every fact added by one relaxed plan (first achievers, extracted back
+// from the goal). A landmark holds at some point of every relaxed plan, this one included, so it
+// is among these facts.
+std::vector<int32_t> relaxed_plan_facts(const RelaxedTask& r,
+                                        const std::vector<int32_t>& initial_props) {
+  std::vector<int32_t> achiever(r.num_props, -1);
+  std::vector<uint8_t> reached(r.num_props, 0);
+  std::vector<int32_t> unsatisfied(r.num_ops);
+  std::vector<int32_t> queue;
+  auto fire = [&](int32_t op) {
+    for (int32_t i = r.eff_begin[op]; i < r.eff_begin[op + 1]; ++i) {
+      const int32_t p = r.eff[i];
+      if (!reached[p]) {
+        reached[p] = 1;
+        achiever[p] = op;
+        queue.push_back(p);
+      }
+    }
+  };
+  for (int32_t p : initial_props) {
+    if (!reached[p]) {
+      reached[p] = 1;
+      queue.push_back(p);
+    }
+  }
+  for (int32_t o = 0; o < r.num_ops; ++o) {
+    unsatisfied[o] = r.pre_begin[o + 1] - r.pre_begin[o];
+    if (unsatisfied[o] == 0) fire(o);
+  }
+  for (size_t next = 0; next < queue.size(); ++next) {
+    const int32_t prop = queue[next];
+    for (int32_t i = r.pre_of_begin[prop]; i < r.pre_of_begin[prop + 1]; ++i) {
+      if (--unsatisfied[r.pre_of[i]] == 0) fire(r.pre_of[i]);
+    }
+  }
+  std::vector<uint8_t> in_universe(r.num_props, 0), needed(r.num_props, 0), used(r.num_ops, 0);
+  for (int32_t p : initial_props) in_universe[p] = 1;
+  std::vector<int32_t> stack;
+  for (int32_t g : r.goal_facts) {
+    if (!needed[g]) {
+      needed[g] = 1;
+      stack.push_back(g);
+    }
+  }
+  while (!stack.empty()) {
+    const int32_t p = stack.back();
+    stack.pop_back();
+    const int32_t op = achiever[p];
+    if (op < 0 || used[op]) continue;  // initially true, unreachable, or already extracted
+    used[op] = 1;
+    for (int32_t i = r.eff_begin[op]; i < r.eff_begin[op + 1]; ++i) in_universe[r.eff[i]] = 1;
+    for (int32_t i = r.pre_begin[op]; i < r.pre_begin[op + 1]; ++i) {
+      if (!needed[r.pre[i]]) {
+        needed[r.pre[i]] = 1;
+        stack.push_back(r.pre[i]);
+      }
+    }
+  }
+  std::vector<int32_t> universe;
+  for (int32_t p = 0; p < r.num_facts; ++p) {
+    if (in_universe[p]) universe.push_back(p);
+  }
+  return universe;
+}
 
 // The greatest fixpoint of the label equations, by a FIFO worklist: a proposition gets its first
 // label from the first achiever to fire and is re-queued whenever an intersection shrinks it.
@@ -56,16 +134,17 @@ void propagate_labels(const RelaxedTask& r, const std::vector<int32_t>& initial_
     for (int32_t i = r.eff_begin[op]; i < r.eff_begin[op + 1]; ++i) {
       int32_t effect = r.eff[i];
       uint64_t* label = labels.row(effect);
+      const int32_t own_bit = labels.bit_of(effect);
       bool changed = false;
       if (!defined[effect]) {
         defined[effect] = 1;
         std::copy(op_label.begin(), op_label.end(), label);
-        set_bit(label, effect);
+        if (own_bit >= 0) set_bit(label, own_bit);
         changed = true;
       } else {
-        const uint64_t own = uint64_t{1} << (effect & 63);
+        const uint64_t own = own_bit >= 0 ? uint64_t{1} << (own_bit & 63) : 0;
         for (int32_t w = 0; w < words; ++w) {
-          uint64_t offered = op_label[w] | (w == (effect >> 6) ? own : 0);
+          uint64_t offered = op_label[w] | (w == (own_bit >> 6) ? own : 0);
           uint64_t next = label[w] & offered;
           if (next != label[w]) {
             label[w] = next;
@@ -82,7 +161,7 @@ void propagate_labels(const RelaxedTask& r, const std::vector<int32_t>& initial_
 
   for (int32_t p : initial_props) {
     defined[p] = 1;
-    set_bit(labels.row(p), p);
+    if (labels.bit_of(p) >= 0) set_bit(labels.row(p), labels.bit_of(p));
     queued[p] = 1;
     queue.push_back(p);
   }
@@ -169,7 +248,8 @@ LandmarkGraph compute_landmarks(const GroundTask& task) {
   }
 
   const bool labelled = r.num_facts <= kMaxLabelledFacts;
-  Labels labels(labelled ? r.num_props : 0, r.num_facts);
+  Labels labels(labelled ? r.num_props : 0,
+                labelled ? relaxed_plan_facts(r, initial_props) : std::vector<int32_t>{});
   std::vector<uint8_t> defined, reachable_op;
   if (labelled) {
     propagate_labels(r, initial_props, labels, defined, reachable_op);

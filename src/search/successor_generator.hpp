@@ -30,19 +30,20 @@ class SuccessorGenerator {
     int32_t ops_begin = 0;   // into ops_: operators decided at this node
     int32_t ops_end = 0;
     int32_t var = -1;        // switch variable, -1 if none
-    int32_t children = 0;    // into children_: domain_size(var) node ids (-1: none)
+    int32_t children = 0;    // into children_ (and child_values_ when sparse)
+    int32_t num_children = 0;  // dense: domain_size(var) node ids (-1: none); sparse: the
+                               // children that exist, with their values in child_values_
+    bool dense = true;
     int32_t dont_care = -1;  // child for operators not mentioning var
   };
-  struct Pending {
-    int32_t op;
-    int32_t cursor;  // index of the next untested precondition
-  };
-  int32_t build(std::vector<Pending>& items);
+  int32_t build(int32_t begin, int32_t end, int32_t depth);
 
   const GroundTask& task_;
   std::vector<Node> nodes_;
   std::vector<int32_t> ops_;
   std::vector<int32_t> children_;
+  std::vector<int32_t> child_values_;  // parallel to children_; used by sparse nodes only
+  std::vector<int32_t> order_;  // operators by precondition list, while building
 };
 
 }  // namespace flax::search
