@@ -151,9 +151,31 @@ std::vector<Map> plan_states(const LiftedTask& task, const Plan& plan);
 
 // ---- Rendering -------------------------------------------------------------------------------
 
+// Where an object stands in a method's object set, for pictures like the paper's importance-set
+// figure: kept by step 1 (goal or GNN score), added from the rough plan, added by a
+// complementary rule, or pruned.
+enum class ObjectSet : uint8_t { kPruned, kKept, kRoughPlan, kRule };
+
+// One object drawn with its set: a cell (its floor), or an obstacle standing on `cell` (the
+// light box on a heavy one when `stacked`). Objects without a mark are drawn plainly.
+struct ObjectMark {
+  enum Kind : uint8_t { kCell, kObstacle, kStacked };
+  int cell = 0;
+  Kind kind = kCell;
+  ObjectSet set = ObjectSet::kPruned;
+};
+
 struct RenderOptions {
   int cell_pixels = 32;
+  // With marks: pruned cells and boxes are washed out, the others framed in their set's colour
+  // (colors::kSetKept, kSetRoughPlan, kSetRule), and a legend is drawn under the maze.
+  std::vector<ObjectMark> marks;
 };
+
+// Marks for every cell and obstacle of a MazeNamo task, from object names and their sets; an
+// object `sets` does not name is pruned. Throws FlaxError(kBadInput) for a name the task lacks.
+std::vector<ObjectMark> object_marks(const LiftedTask& task,
+                                     const std::vector<std::pair<std::string, ObjectSet>>& sets);
 
 // PNG (a .png path) or SVG (a .svg path) of one map, drawn with cairo. Throws FlaxError(kUsage)
 // for another extension and FlaxError(kBadInput) when the file cannot be written.
@@ -183,6 +205,9 @@ inline constexpr uint32_t kHeavy = 0x0000ff;
 inline constexpr uint32_t kLight = 0xffff00;
 inline constexpr uint32_t kGoal = 0x00ff00;
 inline constexpr uint32_t kRobot = 0xff0000;
+inline constexpr uint32_t kSetKept = 0x00e5ff;       // cyan: goal or GNN score
+inline constexpr uint32_t kSetRoughPlan = 0xff40ff;  // magenta: the rough plan
+inline constexpr uint32_t kSetRule = 0xff9100;       // orange: a complementary rule
 }  // namespace colors
 
 }  // namespace flax::mazenamo

@@ -4,12 +4,14 @@
 // extension of --out picks PNG, SVG or, for .html, the interactive plan player. With --plan,
 // images show the final state, the player shows every step, and --frames DIR writes one image
 // per state. Frames come from the validator's simulation, so an invalid plan is an error (exit 1)
-// naming the first inapplicable step.
+// naming the first inapplicable step. --sets STATS.json draws the object sets of a method's
+// run (`flax plan --stats-json`) over the maze, like the paper's importance-set figure.
 #include <fmt/format.h>
 
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
 #include "flax/errors.hpp"
@@ -20,9 +22,64 @@ namespace flax::cli {
 namespace {
 
 struct RenderArgs {
-  std::string task, domain, plan, out, frames, frame_format = "png";
+  std::string task, domain, plan, out, frames, frame_format = "png", sets;
   int cell = 32;
+  int step = 0;  // with --sets: the sets as of this step (1-based); 0: the last before a fallback
 };
+
+mazenamo::ObjectSet set_from_reason(const std::string& reason) {
+  if (reason.rfind("rough plan", 0) == 0) return mazenamo::ObjectSet::kRoughPlan;
+  if (reason.rfind("rule", 0) == 0) return mazenamo::ObjectSet::kRule;
+  return mazenamo::ObjectSet::kKept;  // "goal", "score ..."
+}
+
+// The objects of a run's steps up to `step`, each with the set that first brought it in.
+std::vector<std::pair<std::string, mazenamo::ObjectSet>> read_sets(const std::string& path,
+                                                                   int step) {
+  std::ifstream in(path);
+  if (!in) throw FlaxError(ExitCode::kBadInput, path + ": cannot read the stats file");
+  nlohmann::json stats;
+  try {
+    stats = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& error) {
+    throw FlaxError(ExitCode::kBadInput, path + ": not JSON: " + error.what());
+  }
+  if (!stats.contains("steps") || !stats["steps"].is_array() || stats["steps"].empty()) {
+    throw FlaxError(ExitCode::kBadInput,
+                    path + ": no steps (write it with flax plan --method flax|ploi|... "
+                           "--stats-json)");
+  }
+  const nlohmann::json& steps = stats["steps"];
+  size_t last = steps.size();
+  if (step > 0) {
+    if (static_cast<size_t>(step) > steps.size()) {
+      throw FlaxError(ExitCode::kUsage, fmt::format("--step {}: the run has {} steps", step,
+                                                    steps.size()));
+    }
+    last = static_cast<size_t>(step);
+  } else {
+    // The fallback to the full task keeps everything: show the sets the method itself built.
+    for (size_t i = 0; i < steps.size(); ++i) {
+      const std::string name = steps[i].value("step", "");
+      if ((name == "full" || name == "fallback") && i > 0) {
+        last = i;
+        break;
+      }
+    }
+  }
+  std::vector<std::pair<std::string, mazenamo::ObjectSet>> sets;
+  try {
+    for (size_t i = 0; i < last; ++i) {
+      for (const auto& added : steps[i].at("added")) {
+        sets.emplace_back(added.at("name").get<std::string>(),
+                          set_from_reason(added.at("reason").get<std::string>()));
+      }
+    }
+  } catch (const nlohmann::json::exception& error) {
+    throw FlaxError(ExitCode::kBadInput, path + ": malformed steps: " + error.what());
+  }
+  return sets;
+}
 
 int run_render(const RenderArgs& args) {
   if (args.out.empty() && args.frames.empty()) {
@@ -40,6 +97,7 @@ int run_render(const RenderArgs& args) {
   }
   mazenamo::RenderOptions options;
   options.cell_pixels = args.cell;
+  if (!args.sets.empty()) options.marks = mazenamo::object_marks(task, read_sets(args.sets, args.step));
   if (!args.out.empty()) {
     std::string ext = std::filesystem::path(args.out).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -69,6 +127,12 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--frames", args->frames, "write one image per plan state into this directory");
   app.add_option("--frame-format", args->frame_format, "png or svg")->default_val("png");
   app.add_option("--cell", args->cell, "pixels per cell")->default_val(32);
+  app.add_option("--sets", args->sets,
+                 "stats JSON of a flax plan run: draw its object sets (kept, rough plan, rule, "
+                 "pruned) over the maze");
+  app.add_option("--step", args->step,
+                 "with --sets: the sets as of step N (default: the last step before a fallback)")
+      ->check(CLI::NonNegativeNumber);
   return [args] { return run_render(*args); };
 }
 

@@ -70,7 +70,7 @@ TEST(Render, PngShowsEveryTerrainInMiniGridColours) {
       "#....#\n"
       "######\n",
       "m");
-  std::string png = render_png(map, {.cell_pixels = 20});
+  std::string png = render_png(map, {.cell_pixels = 20, .marks = {}});
   Image image(png);
   ASSERT_TRUE(image.ok());
   EXPECT_EQ(image.width(), 120);
@@ -91,13 +91,65 @@ TEST(Render, PngShowsEveryTerrainInMiniGridColours) {
   EXPECT_EQ(at_cell(image, 20, 1, 1, 0.8, 0.15), colors::kFloor);
   // Turned up, the tip is at the top.
   map.heading = Heading::kUp;
-  Image up(render_png(map, {.cell_pixels = 20}));
+  Image up(render_png(map, {.cell_pixels = 20, .marks = {}}));
   EXPECT_EQ(at_cell(up, 20, 1, 1, 0.5, 0.3), colors::kRobot);
   EXPECT_EQ(at_cell(up, 20, 1, 1, 0.15, 0.25), colors::kFloor);
   // A held box sits on the robot.
   map.holding_light = true;
-  Image holding(render_png(map, {.cell_pixels = 20}));
+  Image holding(render_png(map, {.cell_pixels = 20, .marks = {}}));
   EXPECT_EQ(at_cell(holding, 20, 1, 1), colors::kLight);
+}
+
+TEST(Render, ObjectSetsOverTheMaze) {
+  // Row 1: robot, floor, heavy box, light box. Kept: the robot's cell and the heavy box with its
+  // cell; the light box from the rough plan, its cell by a rule; the rest pruned.
+  Map map = parse_map_text(
+      "######\n"
+      "#>.HL#\n"
+      "#....#\n"
+      "#....#\n"
+      "#..G.#\n"
+      "######\n",
+      "m");
+  LiftedTask task = task_from_map(map);
+  auto cell = [&](int row, int col) { return "p" + std::to_string(map.index(row, col)); };
+  auto box_at = [&](int row, int col) {
+    const auto o_at = task.domain->find_predicate("oat");
+    const auto p = task.find_object(cell(row, col));
+    for (const GroundAtom& atom : task.init) {
+      if (atom.predicate == *o_at && atom.args[1] == *p) return task.object_names[atom.args[0]];
+    }
+    return std::string();
+  };
+  ASSERT_FALSE(box_at(1, 3).empty());
+  ASSERT_FALSE(box_at(1, 4).empty());
+  std::vector<std::pair<std::string, ObjectSet>> sets = {
+      {cell(1, 1), ObjectSet::kKept},     {cell(1, 3), ObjectSet::kKept},
+      {cell(2, 2), ObjectSet::kKept},
+      {box_at(1, 3), ObjectSet::kKept},   {box_at(1, 4), ObjectSet::kRoughPlan},
+      {cell(1, 4), ObjectSet::kRule}};
+  RenderOptions options{.cell_pixels = 40, .marks = object_marks(task, sets)};
+  EXPECT_EQ(options.marks.size(), 36u + 2u);  // every cell, both boxes; walls stay plain
+  Image image(render_png(map, options));
+  ASSERT_TRUE(image.ok());
+  EXPECT_EQ(image.width(), 240);
+  EXPECT_GT(image.height(), 240);  // the legend under the maze
+  // A kept cell: its floor stays black inside a cyan frame.
+  EXPECT_EQ(at_cell(image, 40, 2, 2, 0.09, 0.5), colors::kSetKept);
+  EXPECT_EQ(at_cell(image, 40, 2, 2, 0.5, 0.5), colors::kFloor);
+  // The kept heavy box keeps its colour; the rough-plan light box is framed magenta on a cell
+  // framed orange.
+  EXPECT_EQ(at_cell(image, 40, 1, 3, 0.5, 0.5), colors::kHeavy);
+  EXPECT_EQ(at_cell(image, 40, 1, 4, 0.5, 0.5), colors::kLight);
+  EXPECT_EQ(at_cell(image, 40, 1, 4, 0.31, 0.5), colors::kSetRoughPlan);
+  EXPECT_EQ(at_cell(image, 40, 1, 4, 0.09, 0.5), colors::kSetRule);
+  // A pruned floor cell is washed to dark grey, not left black or white.
+  EXPECT_EQ(at_cell(image, 40, 3, 1, 0.09, 0.5), colors::kFloor);  // no frame, black stays black
+  const uint32_t pruned_wall = at_cell(image, 40, 0, 0);  // a pruned wall cell
+  EXPECT_NE(pruned_wall, colors::kWall);
+  EXPECT_LT(pruned_wall & 0xff, colors::kWall & 0xff);
+  // Unknown names are refused.
+  EXPECT_THROW(object_marks(task, {{"nobody", ObjectSet::kKept}}), FlaxError);
 }
 
 TEST(Render, WritesPngAndSvgByExtension) {
@@ -145,7 +197,7 @@ TEST(Render, PlanFramesShowTheValidatorsStates) {
       if (heavy.count(atom.args[0])) ++heavy_at[cell];
       if (light.count(atom.args[0])) ++light_at[cell];
     }
-    Image image(render_png(states[i], {.cell_pixels = px}));
+    Image image(render_png(states[i], {.cell_pixels = px, .marks = {}}));
     ASSERT_TRUE(image.ok());
     for (int cell = 0; cell < 100; ++cell) {
       int row = cell / 10, col = cell % 10;
