@@ -87,6 +87,7 @@ struct StepRecord {
   int64_t objects = 0;
   std::optional<double> threshold;
   double seconds = 0;
+  std::optional<double> ground_seconds;  // recorded since the time breakdown; absent in old rows
   std::string status;
 };
 
@@ -181,7 +182,8 @@ PlanChecker default_plan_checker();
 struct RunnerConfig {
   // argv of a run; placeholders {domain} {problem} {method} {budget} {seed} {model} {stats}
   // {plan} are replaced in every word. An argument "{model-option}" becomes "--model MODEL" (two
-  // words) when the run has a model and the method is not "pure", and disappears otherwise.
+  // words) when the run has a model and the method is not "pure", "--seed S" when it has none
+  // and a seed S > 0 (the planner's shipped model of that seed), and disappears otherwise.
   std::vector<std::string> command;
   double grace_seconds = 3;  // the wall cap is budget + grace
   int64_t memory_mb = 4096;
@@ -255,6 +257,20 @@ struct SuiteTable {
   std::optional<Gain> gain;
 };
 
+// Where a method's time goes, summed over all its runs (every suite and seed).
+struct TimeBreakdown {
+  int64_t runs = 0;
+  int64_t with_planner_time = 0;                 // runs whose stats gave the planner's own time
+  std::map<std::string, double> step_seconds;    // per step kind ("ploi", "relax", ...)
+  std::map<std::string, int64_t> step_count;     // attempts per step kind
+  double ground_seconds = 0;                     // grounding, within the steps (where recorded)
+  bool ground_recorded = false;
+  double other_seconds = 0;    // planner time outside the steps: parsing, GNN scoring, restriction
+                               // and the final validation
+  double harness_seconds = 0;  // wall time outside the planner's own: process start, reaping
+  std::map<std::string, int64_t> solved_by;  // step kind whose plan was returned
+};
+
 struct Report {
   std::vector<std::string> methods;  // pure, ploi, ploi+comp, ploi+relax, flax, then others
   std::vector<SuiteTable> suites;    // in order of first appearance in the rows
@@ -267,6 +283,7 @@ struct Report {
   std::vector<std::string> warnings;
   // Per suite and method, the times of the solved runs and the run count (for the chart).
   std::map<std::string, std::map<std::string, std::pair<std::vector<double>, int64_t>>> solve_times;
+  std::map<std::string, TimeBreakdown> time_breakdown;  // per method
 };
 
 Report make_report(const std::vector<Row>& rows, TimeSource time_source = TimeSource::kWall);

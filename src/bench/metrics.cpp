@@ -106,6 +106,28 @@ Report make_report(const std::vector<Row>& rows, TimeSource time_source) {
   }
   if (!overheads.empty()) report.overhead_median_s = median(overheads);
 
+  for (const Row* row : unique) {
+    TimeBreakdown& time = report.time_breakdown[row->method];
+    ++time.runs;
+    double in_steps = 0;
+    for (const StepRecord& step : row->steps) {
+      time.step_seconds[step.step] += step.seconds;
+      ++time.step_count[step.step];
+      in_steps += step.seconds;
+      if (step.ground_seconds) {
+        time.ground_seconds += *step.ground_seconds;
+        time.ground_recorded = true;
+      }
+    }
+    if (row->planner_time_s) {
+      ++time.with_planner_time;
+      time.other_seconds += std::max(0.0, *row->planner_time_s - in_steps);
+      time.harness_seconds += std::max(0.0, row->time_s - *row->planner_time_s);
+    }
+    // A method stops at the first plan valid on the full task: the last step returned it.
+    if (row->solved && !row->steps.empty()) ++time.solved_by[row->steps.back().step];
+  }
+
   // method -> seed -> per-suite values, for the average row.
   std::map<std::string, std::map<int, std::vector<double>>> average_sr, average_wpt_s,
       average_wpt_pct;

@@ -80,6 +80,75 @@ bool has_gain(const Report& report) { return report.average_gain.has_value(); }
 
 }  // namespace
 
+namespace {
+
+// Step kinds in pipeline order, then any others alphabetically.
+std::vector<std::string> step_kinds(const Report& report) {
+  static const std::vector<std::string> order = {"ploi",       "relax", "enhanced",
+                                                 "complement", "full",  "fallback"};
+  std::set<std::string> seen;
+  for (const auto& [method, time] : report.time_breakdown) {
+    for (const auto& [step, seconds] : time.step_seconds) seen.insert(step);
+  }
+  std::vector<std::string> kinds;
+  for (const std::string& kind : order) {
+    if (seen.erase(kind) != 0) kinds.push_back(kind);
+  }
+  kinds.insert(kinds.end(), seen.begin(), seen.end());
+  return kinds;
+}
+
+// Mean seconds per run in each step kind and outside them, and which step found the plans.
+std::string render_time_breakdown(const Report& report) {
+  if (report.time_breakdown.empty()) return "";
+  const std::vector<std::string> kinds = step_kinds(report);
+  bool ground = false;
+  for (const auto& [method, time] : report.time_breakdown) ground = ground || time.ground_recorded;
+  std::ostringstream out;
+  out << "Where the time goes: mean seconds per run over all suites and seeds (in brackets: "
+         "attempts per run).\n\n| Method | Runs |";
+  for (const std::string& kind : kinds) out << " " << kind << " |";
+  if (ground) out << " of which grounding |";
+  out << " other | harness | plans found by |\n|---|---:|";
+  for (size_t i = 0; i < kinds.size() + (ground ? 1 : 0) + 2; ++i) out << "---:|";
+  out << "---|\n";
+  for (const std::string& method : report.methods) {
+    auto it = report.time_breakdown.find(method);
+    if (it == report.time_breakdown.end()) continue;
+    const TimeBreakdown& time = it->second;
+    const double runs = static_cast<double>(std::max<int64_t>(1, time.runs));
+    out << "| " << method << " | " << time.runs << " |";
+    for (const std::string& kind : kinds) {
+      auto seconds = time.step_seconds.find(kind);
+      if (seconds == time.step_seconds.end()) {
+        out << " - |";
+        continue;
+      }
+      out << " " << fixed(seconds->second / runs, 3) << " ["
+          << fixed(static_cast<double>(time.step_count.at(kind)) / runs, 1) << "] |";
+    }
+    if (ground) {
+      out << " " << (time.ground_recorded ? fixed(time.ground_seconds / runs, 3) : "-") << " |";
+    }
+    const double timed = static_cast<double>(std::max<int64_t>(1, time.with_planner_time));
+    out << " " << fixed(time.other_seconds / timed, 3) << " | "
+        << fixed(time.harness_seconds / timed, 3) << " |";
+    bool first = true;
+    for (const std::string& kind : kinds) {
+      auto found = time.solved_by.find(kind);
+      if (found == time.solved_by.end()) continue;
+      out << (first ? " " : ", ") << kind << " " << found->second;
+      first = false;
+    }
+    out << (first ? " - |" : " |") << "\n";
+  }
+  out << "\nother: the planner's time outside its planning steps (parsing, GNN scoring, "
+         "restricting, validating on the full task); harness: process start and reaping.\n\n";
+  return out.str();
+}
+
+}  // namespace
+
 std::string render_markdown(const Report& report) {
   std::ostringstream out;
   int seeds = 0;
@@ -149,6 +218,7 @@ std::string render_markdown(const Report& report) {
     }
     out << "\n";
   }
+  out << render_time_breakdown(report);
   out << report.rows << " runs";
   if (report.duplicates > 0) out << " (" << report.duplicates << " duplicate rows superseded)";
   if (report.overhead_median_s) {
@@ -225,6 +295,21 @@ std::string render_json(const Report& report) {
   j["invalid_plans"] = report.invalid_plans;
   j["harness_overhead_median_s"] =
       report.overhead_median_s ? json(*report.overhead_median_s) : json(nullptr);
+  json breakdown = json::object();
+  for (const auto& [method, time] : report.time_breakdown) {
+    json steps = json::object();
+    for (const auto& [step, seconds] : time.step_seconds) {
+      steps[step] = json{{"seconds", seconds}, {"attempts", time.step_count.at(step)}};
+    }
+    breakdown[method] = json{{"runs", time.runs},
+                             {"steps", steps},
+                             {"ground_seconds", time.ground_recorded ? json(time.ground_seconds)
+                                                                     : json(nullptr)},
+                             {"other_seconds", time.other_seconds},
+                             {"harness_seconds", time.harness_seconds},
+                             {"plans_found_by", time.solved_by}};
+  }
+  j["time_breakdown"] = breakdown;  // sums over all runs of each method
   j["warnings"] = report.warnings;
   return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }

@@ -40,6 +40,7 @@ std::string row_to_json(const Row& row) {
     s["objects"] = step.objects;
     s["threshold"] = step.threshold ? json(*step.threshold) : json(nullptr);
     s["seconds"] = step.seconds;
+    if (step.ground_seconds) s["ground_seconds"] = *step.ground_seconds;
     s["status"] = step.status;
     steps.push_back(std::move(s));
   }
@@ -119,6 +120,9 @@ Row row_from_json(std::string_view line, const std::string& where) {
         step.threshold = t->get<double>();
       }
       step.seconds = optional_field<double>(s, "seconds", 0);
+      if (auto g = s.find("ground_seconds"); g != s.end() && g->is_number()) {
+        step.ground_seconds = g->get<double>();
+      }
       step.status = optional_field<std::string>(s, "status", "");
       row.steps.push_back(std::move(step));
     }

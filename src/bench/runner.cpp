@@ -103,6 +103,9 @@ std::vector<std::string> command_for(const RunSpec& run, const RunnerConfig& con
       if (!run.model.empty() && run.method != "pure") {
         argv.push_back("--model");
         argv.push_back(run.model);
+      } else if (run.seed != 0 && run.method != "pure") {
+        argv.push_back("--seed");  // the planner's shipped model of that seed
+        argv.push_back(std::to_string(run.seed));
       }
       continue;
     }
@@ -166,6 +169,9 @@ std::string read_stats(const std::string& stats_path, Row* row, bool* plan_valid
       }
       if (auto it = entry.find("seconds"); it != entry.end() && it->is_number()) {
         step.seconds = it->get<double>();
+      }
+      if (auto it = entry.find("ground_seconds"); it != entry.end() && it->is_number()) {
+        step.ground_seconds = it->get<double>();
       }
       if (auto it = entry.find("status"); it != entry.end() && it->is_string()) {
         step.status = *it;

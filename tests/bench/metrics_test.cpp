@@ -157,6 +157,44 @@ TEST(Metrics, MethodsInThePapersOrderThenOthers) {
             (std::vector<std::string>{"pure", "ploi", "ploi+relax", "flax", "alpha", "zeta"}));
 }
 
+TEST(Metrics, TimeBreakdownSumsStepsOtherAndHarness) {
+  // Flax run 1: ploi 0.5 s (failed) then complement 1.5 s (solved); planner 2.25 s, wall 2.5 s.
+  // Flax run 2: ploi 0.25 s solved; planner 0.5 s, wall 0.625 s. Pure: one full step.
+  std::vector<Row> rows;
+  Row a = make_row("10x10_easy", "p1", "flax", 0, 5, true, 2.5);
+  a.planner_time_s = 2.25;
+  a.steps = {{"ploi", 20, 0.81, 0.5, 0.125, "unsolvable"},
+             {"complement", 40, std::nullopt, 1.5, 0.25, "solved"}};
+  Row b = make_row("10x10_easy", "p2", "flax", 0, 5, true, 0.625);
+  b.planner_time_s = 0.5;
+  b.steps = {{"ploi", 25, 0.81, 0.25, std::nullopt, "solved"}};
+  Row c = make_row("10x10_easy", "p1", "pure", 0, 5, false, 5.2);
+  c.planner_time_s = 5.0;
+  c.steps = {{"full", 169, std::nullopt, 4.75, std::nullopt, "time-limit"}};
+  rows = {a, b, c};
+  Report report = make_report(rows);
+  const TimeBreakdown& flax = report.time_breakdown.at("flax");
+  EXPECT_EQ(flax.runs, 2);
+  EXPECT_DOUBLE_EQ(flax.step_seconds.at("ploi"), 0.75);
+  EXPECT_EQ(flax.step_count.at("ploi"), 2);
+  EXPECT_DOUBLE_EQ(flax.step_seconds.at("complement"), 1.5);
+  EXPECT_TRUE(flax.ground_recorded);
+  EXPECT_DOUBLE_EQ(flax.ground_seconds, 0.375);
+  EXPECT_DOUBLE_EQ(flax.other_seconds, (2.25 - 2.0) + (0.5 - 0.25));
+  EXPECT_DOUBLE_EQ(flax.harness_seconds, 0.25 + 0.125);
+  EXPECT_EQ(flax.solved_by.at("complement"), 1);
+  EXPECT_EQ(flax.solved_by.at("ploi"), 1);
+  const TimeBreakdown& pure = report.time_breakdown.at("pure");
+  EXPECT_TRUE(pure.solved_by.empty());  // it failed
+  EXPECT_FALSE(pure.ground_recorded);
+  const std::string markdown = render_markdown(report);
+  EXPECT_NE(markdown.find("Where the time goes"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("| flax | 2 | 0.375 [1.0] | 0.750 [0.5] |"), std::string::npos)
+      << markdown;
+  const nlohmann::json json = nlohmann::json::parse(render_json(report));
+  EXPECT_DOUBLE_EQ(json["time_breakdown"]["flax"]["steps"]["complement"]["seconds"], 1.5);
+}
+
 TEST(Median, OddAndEven) {
   EXPECT_EQ(median({3, 1, 2}), 2);
   EXPECT_EQ(median({4, 1, 3, 2}), 2.5);

@@ -25,8 +25,8 @@ Row full_row() {
   row.plan_length = 17;
   row.plan_cost = 17;
   row.objects_total = 412;
-  row.steps = {{"ploi", 40, 0.81, 0.2, "unsolvable"}, {"complement", 55, std::nullopt, 0.9,
-                                                       "solved"}};
+  row.steps = {{"ploi", 40, 0.81, 0.2, 0.05, "unsolvable"},
+               {"complement", 55, std::nullopt, 0.9, std::nullopt, "solved"}};
   row.peak_memory_kb = 51234;
   row.exit_code = 0;
   row.harness_overhead_s = 0.004;
@@ -55,6 +55,8 @@ TEST(Rows, JsonRoundTripKeepsEveryField) {
   EXPECT_EQ(back.steps[0].objects, 40);
   EXPECT_EQ(back.steps[0].threshold, 0.81);
   EXPECT_EQ(back.steps[1].threshold, std::nullopt);
+  EXPECT_EQ(back.steps[0].ground_seconds, 0.05);
+  EXPECT_EQ(back.steps[1].ground_seconds, std::nullopt);
   EXPECT_EQ(back.steps[1].status, "solved");
   EXPECT_EQ(back.peak_memory_kb, 51234);
   EXPECT_EQ(back.exit_code, 0);
