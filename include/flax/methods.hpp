@@ -121,7 +121,10 @@ std::optional<std::string> find_data_file(const std::string& relative);
 
 // The shipped defaults for a domain name ("mazenamo" -> data/models/mazenamo.json, and
 // data/rules/mazenamo_relaxation_rules_1.json, data/rules/mazenamo_complementary_rules.json).
-std::optional<std::string> default_model_path(const std::string& domain_name);
+// The shipped importance model of a domain trained with `seed` (the paper's seeds are training
+// seeds): models/DOMAIN.json for seed 0, the default; models/DOMAIN_seedS.json for the others.
+std::optional<std::string> default_model_path(const std::string& domain_name, int seed = 0);
+std::string default_model_name(const std::string& domain_name, int seed);
 std::optional<std::string> default_relaxation_rules_path(const std::string& domain_name);
 std::optional<std::string> default_complementary_rules_path(const std::string& domain_name);
 

@@ -76,13 +76,8 @@ int run(const BenchArgs& args) {
   if (args.seeds < 1) throw FlaxError(ExitCode::kUsage, "flax bench: --seeds must be >= 1");
   std::vector<std::string> models;
   if (args.model_pattern.empty()) {
-    if (args.seeds > 1) {
-      throw FlaxError(ExitCode::kUsage,
-                      "flax bench: --seeds " + std::to_string(args.seeds) +
-                          " needs --model-pattern (one GNN per seed, e.g. "
-                          "models/mazenamo_seed{seed}.json)");
-    }
-    models.push_back("");
+    // The planner's shipped model of each seed: flax plan --seed S (data/models/DOMAIN_seedS.json).
+    models.assign(static_cast<size_t>(args.seeds), "");
   } else {
     for (int seed = 0; seed < args.seeds; ++seed) {
       std::string model = args.model_pattern;
@@ -217,7 +212,7 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--seeds", args->seeds, "Number of seeds (one model each), default 1");
   app.add_option("--model-pattern", args->model_pattern,
                  "Model of each seed, {seed} replaced (e.g. models/mazenamo_seed{seed}.json); "
-                 "default: the planner's default model, one seed");
+                 "default: the planner's shipped model of each seed (flax plan --seed S)");
   app.add_option("--time-limit", args->time_limit, "Budget per run in seconds, every suite");
   app.add_option("--budget", args->budgets,
                  "DIR=SECONDS, budget of one suite (default by maze size: 10x10 5, 12x12 20, "

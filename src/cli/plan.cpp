@@ -47,6 +47,7 @@ struct PlanOptions {
   bool quiet = false;
   std::string method;  // empty: flax where the domain ships a model and rules, else pure
   std::string model;
+  int seed = 0;  // selects the shipped model trained with this seed
   std::string relax_rules;
   std::string comp_rules;
   bool no_fallback = false;
@@ -64,6 +65,7 @@ struct PlanOutcome {
   SearchStats search;
   std::string detail;             // e.g. why grounding proved the task unsolvable
   std::string method = "pure";
+  std::string model;              // the importance model's file, for learned methods
   std::vector<StepReport> steps;  // one per planning attempt
 };
 
@@ -84,6 +86,7 @@ ExitCode exit_code_for(SearchStatus status) {
 struct MethodInputs {
   Method method = Method::kPure;
   std::optional<ImportanceModel> model;
+  std::string model_path;
   std::optional<RelaxationRules> relaxation;
   std::optional<ComplementaryRules> complementary;
 };
@@ -94,7 +97,14 @@ MethodInputs method_inputs(const PlanOptions& options, const LiftedTask& task) {
   std::string model_path = options.model;
   std::string relax_path = options.relax_rules;
   std::string comp_path = options.comp_rules;
-  if (model_path.empty()) model_path = default_model_path(domain).value_or("");
+  if (model_path.empty()) model_path = default_model_path(domain, options.seed).value_or("");
+  if (model_path.empty() && options.seed != 0 && options.method != "pure") {
+    throw FlaxError(ExitCode::kUsage,
+                    fmt::format("flax plan: no model of seed {} for domain '{}': expected "
+                                "data/{} (flax train --seed {} makes one), or give --model",
+                                options.seed, domain, default_model_name(domain, options.seed),
+                                options.seed));
+  }
   if (relax_path.empty()) relax_path = default_relaxation_rules_path(domain).value_or("");
   if (comp_path.empty()) comp_path = default_complementary_rules_path(domain).value_or("");
   if (options.method.empty()) {
@@ -114,6 +124,7 @@ MethodInputs method_inputs(const PlanOptions& options, const LiftedTask& task) {
   if (m != Method::kPure) {
     require(model_path, "an importance model", "--model");
     inputs.model = ImportanceModel::load(model_path, domain);
+    inputs.model_path = model_path;
   }
   if (m == Method::kPloiRelax || m == Method::kFlax) {
     require(relax_path, "relaxation rules", "--relax-rules");
@@ -146,6 +157,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
 
   PlanOutcome outcome;
   outcome.method = to_string(inputs.method);
+  outcome.model = inputs.model_path;
   outcome.status = to_string(result.status);
   outcome.exit_code = exit_code_for(result.status);
   for (const StepReport& step : result.steps) {
@@ -201,6 +213,7 @@ nlohmann::json stats_json(const PlanOptions& options, const PlanOutcome& outcome
   json["status"] = outcome.status;
   json["exit_code"] = static_cast<int>(outcome.exit_code);
   json["method"] = outcome.method;
+  json["model"] = outcome.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(outcome.model);
   json["search"] = options.engine;
   json["time_limit"] = std::isinf(options.time_limit) ? nlohmann::json(nullptr)
                                                       : nlohmann::json(options.time_limit);
@@ -347,6 +360,10 @@ std::function<int()> setup(CLI::App& app) {
                  "flax, ploi, ploi+comp, ploi+relax or pure (default: flax where the domain ships "
                  "a model and rules, else pure; docs/methods.md)");
   app.add_option("--model", options->model, "importance model (default: data/models/DOMAIN.json)");
+  app.add_option("--seed", options->seed,
+                 "training seed of the shipped model to use: 0 (default) is data/models/DOMAIN.json, "
+                 "S > 0 is data/models/DOMAIN_seedS.json; ignored with --model")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--relax-rules", options->relax_rules,
                  "relaxation rules (default: data/rules/DOMAIN_relaxation_rules_1.json)");
   app.add_option("--comp-rules", options->comp_rules,

@@ -39,8 +39,13 @@ std::optional<std::string> find_data_file(const std::string& relative) {
   return std::nullopt;
 }
 
-std::optional<std::string> default_model_path(const std::string& domain_name) {
-  return find_data_file("models/" + lower(domain_name) + ".json");
+std::optional<std::string> default_model_path(const std::string& domain_name, int seed) {
+  return find_data_file(default_model_name(domain_name, seed));
+}
+
+std::string default_model_name(const std::string& domain_name, int seed) {
+  if (seed == 0) return "models/" + lower(domain_name) + ".json";
+  return "models/" + lower(domain_name) + "_seed" + std::to_string(seed) + ".json";
 }
 
 std::optional<std::string> default_relaxation_rules_path(const std::string& domain_name) {

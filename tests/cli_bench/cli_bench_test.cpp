@@ -156,9 +156,11 @@ TEST_F(CliBench, UsageErrorsSayWhatIsMissing) {
   EXPECT_EQ(bad_method.exit_code, 2);
   EXPECT_NE(bad_method.output.find("unknown method \"magic\""), std::string::npos);
   Result seeds = run_shell(flax() + " bench --suite " + dir_ +
-                           "/walk_suite --method flax --seeds 3 --time-limit 1 --out x.jsonl");
+                           "/walk_suite --method flax --seeds 3 --time-limit 1 --model-pattern " +
+                           dir_ + "/m.json --out x.jsonl");
   EXPECT_EQ(seeds.exit_code, 2);
-  EXPECT_NE(seeds.output.find("--model-pattern"), std::string::npos) << seeds.output;
+  EXPECT_NE(seeds.output.find("--model-pattern has no {seed}"), std::string::npos)
+      << seeds.output;
   Result shard = run_shell(bench("--method m --shard 3/3 --out x.jsonl"));
   EXPECT_EQ(shard.exit_code, 2);
   EXPECT_NE(shard.output.find("0-based"), std::string::npos) << shard.output;

@@ -230,6 +230,26 @@ TEST_F(PlanCommand, PrintsValidatedPlanAndStatistics) {
   EXPECT_EQ(run_flax("validate " + domain + " " + problem + " " + path("plan.txt")).exit_code, 0);
 }
 
+TEST_F(PlanCommand, SeedSelectsTheShippedModelOfThatSeed) {
+  const std::string domain = std::string(FLAX_SOURCE_DIR) + "/data/domains/mazenamo.pddl";
+  const std::string problem = std::string(FLAX_SOURCE_DIR) + "/data/examples/mazenamo_10x10.pddl";
+  for (int seed : {0, 1, 2}) {
+    const std::string stats = path("seed" + std::to_string(seed) + ".json");
+    ASSERT_EQ(run_flax("plan " + domain + " " + problem + " --method ploi --quiet --seed " +
+                       std::to_string(seed) + " --stats-json " + stats)
+                  .exit_code,
+              0);
+    const std::string model = nlohmann::json::parse(std::ifstream(stats))["model"];
+    const std::string expected = seed == 0 ? "/models/mazenamo.json"
+                                           : "/models/mazenamo_seed" + std::to_string(seed) + ".json";
+    EXPECT_EQ(model.substr(model.size() - expected.size()), expected) << model;
+  }
+  // A seed no model was trained with: a usage error naming the file to make.
+  const CommandResult missing =
+      run_flax("plan " + domain + " " + problem + " --seed 9 --quiet 2>&1");
+  EXPECT_EQ(missing.exit_code, 2);
+}
+
 TEST_F(PlanCommand, ExitCodes) {
   const std::string domain = write("d.pddl", kCorridorDomain);
   // The goal lies behind the start: grounding proves it unreachable.
