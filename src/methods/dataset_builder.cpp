@@ -191,7 +191,7 @@ SolveRun solve_for_dataset(const LiftedTask& task, const std::string& engine, do
 std::array<double, 3> default_thresholds(int size) {
   // Geometric midpoints between the median solve times of the reference 10 x 10 levels
   // (docs/mazenamo.md); larger mazes scale with the number of cells, as grounding does.
-  const std::array<double, 3> base = {0.3, 0.75, 5.0};
+  const std::array<double, 3> base = {0.11, 0.21, 1.1};
   double scale = std::max(1.0, (double(size) * size) / 100.0);
   return {base[0] * scale, base[1] * scale, base[2] * scale};
 }
