@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <malloc.h>
 #include <memory>
 
 #include "cli/command.hpp"
@@ -23,6 +24,11 @@ bool register_command(Command command) {
 
 int main(int argc, char** argv) {
   using flax::ExitCode;
+  // A planner call allocates and frees large blocks (grounding tables, search structures, GNN
+  // batches of every size). Keep them in the heap instead of mapping and unmapping each one:
+  // page faults were a fifth of the time of a 15x15 call and of training.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"flax: fast task planning with neuro-symbolic relaxation"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "flax 0.1.0");

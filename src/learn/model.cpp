@@ -128,7 +128,9 @@ std::vector<float> ImportanceModel::logits(const RelationalGraph& graph) const {
   }
   if (graph.num_nodes == 0) return {};
   const learn::GraphBatch<float> batch = learn::make_batch<float>({&graph});
-  learn::GnnWorkspace<float> workspace;
+  // One workspace per thread, kept between calls: its matrices keep their capacity, so repeated
+  // scoring (training evaluation, benchmarks, a long-lived planner) does not churn the allocator.
+  thread_local learn::GnnWorkspace<float> workspace;
   impl_->network.forward(batch, workspace);
   return std::vector<float>(workspace.logits.data(), workspace.logits.data() + graph.num_nodes);
 }
