@@ -125,7 +125,7 @@ std::string render_time_breakdown(const Report& report) {
         continue;
       }
       out << " " << fixed(seconds->second / runs, 3) << " ["
-          << fixed(static_cast<double>(time.step_count.at(kind)) / runs, 1) << "] |";
+          << fixed(static_cast<double>(time.step_count.at(kind)) / runs, 2) << "] |";
     }
     if (ground) {
       out << " " << (time.ground_recorded ? fixed(time.ground_seconds / runs, 3) : "-") << " |";

@@ -189,7 +189,7 @@ TEST(Metrics, TimeBreakdownSumsStepsOtherAndHarness) {
   EXPECT_FALSE(pure.ground_recorded);
   const std::string markdown = render_markdown(report);
   EXPECT_NE(markdown.find("Where the time goes"), std::string::npos) << markdown;
-  EXPECT_NE(markdown.find("| flax | 2 | 0.375 [1.0] | 0.750 [0.5] |"), std::string::npos)
+  EXPECT_NE(markdown.find("| flax | 2 | 0.375 [1.00] | 0.750 [0.50] |"), std::string::npos)
       << markdown;
   const nlohmann::json json = nlohmann::json::parse(render_json(report));
   EXPECT_DOUBLE_EQ(json["time_breakdown"]["flax"]["steps"]["complement"]["seconds"], 1.5);
