@@ -1,4 +1,4 @@
-(define (problem mazenamo_problem)
+(define (problem mazenamo_107)
     (:domain mazenamo)
     (:objects
 		r - robot
@@ -35,21 +35,26 @@
 		p15 - pos
 		o16 - obstacle
 		p16 - pos
+		o17 - obstacle
 		p17 - pos
-		o18 - obstacle
 		p18 - pos
 		p19 - pos
 		p20 - pos
+		o21 - obstacle
 		p21 - pos
-		o22 - obstacle
 		p22 - pos
+		o23 - obstacle
 		p23 - pos
+		o24 - obstacle
 		p24 - pos
+		o25 - obstacle
 		p25 - pos
+		o26 - obstacle
 		p26 - pos
 		p27 - pos
 		o28 - obstacle
 		p28 - pos
+		o29 - obstacle
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
@@ -57,17 +62,19 @@
 		p31 - pos
 		p32 - pos
 		p33 - pos
-		o34 - obstacle
 		p34 - pos
+		o35 - obstacle
 		p35 - pos
 		p36 - pos
+		o37 - obstacle
 		p37 - pos
+		o38 - obstacle
 		p38 - pos
 		o39 - obstacle
 		p39 - pos
 		p40 - pos
+		o41 - obstacle
 		p41 - pos
-		o42 - obstacle
 		p42 - pos
 		p43 - pos
 		p44 - pos
@@ -77,46 +84,48 @@
 		p46 - pos
 		o47 - obstacle
 		p47 - pos
-		o48 - obstacle
 		p48 - pos
-		o49 - obstacle
 		p49 - pos
-		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
 		p52 - pos
+		o53 - obstacle
 		p53 - pos
+		o54 - obstacle
 		p54 - pos
+		o55 - obstacle
 		p55 - pos
+		o56 - obstacle
 		p56 - pos
 		o57 - obstacle
 		p57 - pos
-		o58 - obstacle
 		p58 - pos
-		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
+		o62 - obstacle
 		p62 - pos
 		p63 - pos
+		o64 - obstacle
 		p64 - pos
+		o65 - obstacle
 		p65 - pos
-		o66 - obstacle
 		p66 - pos
+		o67 - obstacle
 		p67 - pos
 		p68 - pos
 		o69 - obstacle
 		p69 - pos
-		o70 - obstacle
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
+		o72 - obstacle
 		p72 - pos
+		o73 - obstacle
 		p73 - pos
-		o74 - obstacle
 		p74 - pos
 		o75 - obstacle
 		p75 - pos
@@ -124,10 +133,9 @@
 		p76 - pos
 		p77 - pos
 		p78 - pos
-		o79 - obstacle
 		p79 - pos
+		o80 - obstacle
 		p80 - pos
-		o81 - obstacle
 		p81 - pos
 		o82 - obstacle
 		p82 - pos
@@ -136,7 +144,9 @@
 		o85 - obstacle
 		p85 - pos
 		p86 - pos
+		o87 - obstacle
 		p87 - pos
+		o88 - obstacle
 		p88 - pos
 		p89 - pos
 		o90 - obstacle
@@ -150,14 +160,14 @@
 		p95 - pos
 		o96 - obstacle
 		p96 - pos
+		o97 - obstacle
 		p97 - pos
 		p98 - pos
 		p99 - pos
 		p100 - pos
+		o101 - obstacle
 		p101 - pos
-		o102 - obstacle
 		p102 - pos
-		o103 - obstacle
 		p103 - pos
 		p104 - pos
 		o105 - obstacle
@@ -165,82 +175,80 @@
 		o106 - obstacle
 		p106 - pos
 		p107 - pos
-		o108 - obstacle
 		p108 - pos
 		o109 - obstacle
 		p109 - pos
+		o110 - obstacle
 		p110 - pos
+		o111 - obstacle
 		p111 - pos
-		o112 - obstacle
 		p112 - pos
 		o113 - obstacle
 		p113 - pos
 		p114 - pos
 		o115 - obstacle
 		p115 - pos
-		o116 - obstacle
 		p116 - pos
 		p117 - pos
-		o118 - obstacle
 		p118 - pos
-		o119 - obstacle
 		p119 - pos
 		o120 - obstacle
 		p120 - pos
 		o121 - obstacle
 		p121 - pos
+		o122 - obstacle
 		p122 - pos
-		o123 - obstacle
 		p123 - pos
 		p124 - pos
 		o125 - obstacle
 		p125 - pos
 		p126 - pos
-		o127 - obstacle
 		p127 - pos
-		o128 - obstacle
 		p128 - pos
+		o129 - obstacle
 		p129 - pos
 		o130 - obstacle
 		p130 - pos
+		o131 - obstacle
 		p131 - pos
+		o132 - obstacle
 		p132 - pos
-		o133 - obstacle
 		p133 - pos
+		o134 - obstacle
 		p134 - pos
 		o135 - obstacle
 		p135 - pos
 		o136 - obstacle
 		p136 - pos
+		o137 - obstacle
 		p137 - pos
-		o138 - obstacle
 		p138 - pos
+		o139 - obstacle
 		p139 - pos
-		o140 - obstacle
 		p140 - pos
-		o141 - obstacle
 		p141 - pos
-		o142 - obstacle
 		p142 - pos
 		o143 - obstacle
 		p143 - pos
+		o144 - obstacle
 		p144 - pos
 		p145 - pos
 		o146 - obstacle
 		p146 - pos
 		o147 - obstacle
 		p147 - pos
+		o148 - obstacle
 		p148 - pos
-		o149 - obstacle
 		p149 - pos
 		o150 - obstacle
 		p150 - pos
 		o151 - obstacle
 		p151 - pos
 		p152 - pos
-		o153 - obstacle
 		p153 - pos
+		o154 - obstacle
 		p154 - pos
+		o155 - obstacle
 		p155 - pos
 		o156 - obstacle
 		p156 - pos
@@ -249,13 +257,10 @@
 		p158 - pos
 		o159 - obstacle
 		p159 - pos
-		o160 - obstacle
 		p160 - pos
 		o161 - obstacle
 		p161 - pos
-		o162 - obstacle
 		p162 - pos
-		o163 - obstacle
 		p163 - pos
 		p164 - pos
 		o165 - obstacle
@@ -265,40 +270,38 @@
 		o167 - obstacle
 		p167 - pos
 		p168 - pos
-		o169 - obstacle
 		p169 - pos
+		o170 - obstacle
 		p170 - pos
-		o171 - obstacle
 		p171 - pos
-		o172 - obstacle
 		p172 - pos
+		o173 - obstacle
 		p173 - pos
 		o174 - obstacle
 		p174 - pos
-		o175 - obstacle
 		p175 - pos
+		o176 - obstacle
 		p176 - pos
 		p177 - pos
 		p178 - pos
+		o179 - obstacle
 		p179 - pos
 		o180 - obstacle
 		p180 - pos
 		o181 - obstacle
 		p181 - pos
-		o182 - obstacle
 		p182 - pos
 		p183 - pos
+		o184 - obstacle
 		p184 - pos
 		p185 - pos
 		p186 - pos
 		o187 - obstacle
 		p187 - pos
-		o188 - obstacle
 		p188 - pos
-		o189 - obstacle
 		p189 - pos
+		o190 - obstacle
 		p190 - pos
-		o191 - obstacle
 		p191 - pos
 		o192 - obstacle
 		p192 - pos
@@ -308,10 +311,10 @@
 		p195 - pos
 		o196 - obstacle
 		p196 - pos
+		o197 - obstacle
 		p197 - pos
 		p198 - pos
 		p199 - pos
-		o200 - obstacle
 		p200 - pos
 		p201 - pos
 		o202 - obstacle
@@ -321,9 +324,7 @@
 		p204 - pos
 		o205 - obstacle
 		p205 - pos
-		o206 - obstacle
 		p206 - pos
-		o207 - obstacle
 		p207 - pos
 		p208 - pos
 		o209 - obstacle
@@ -361,7 +362,7 @@
 		o225 - obstacle
     )
     (:init
-		(rAt r p172)
+		(rAt r p18)
 		(handempty)
 		(dirIsDown r)
 		(oAt o1 p0)
@@ -426,16 +427,16 @@
 		(upTo p15 p30)
 		(downTo p15 p0)
 		(leftTo p15 p16)
-		(posEmpty p16)
+		(oAt o17 p16)
+		(isLight o17)
+		(isMoveable o17)
+		(onGround o17)
+		(clear o17)
 		(upTo p16 p31)
 		(downTo p16 p1)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(oAt o18 p17)
-		(isHeavy o18)
-		(isMoveable o18)
-		(onGround o18)
-		(clear o18)
+		(posEmpty p17)
 		(upTo p17 p32)
 		(downTo p17 p2)
 		(leftTo p17 p18)
@@ -450,32 +451,44 @@
 		(downTo p19 p4)
 		(leftTo p19 p20)
 		(rightTo p19 p18)
-		(posEmpty p20)
+		(oAt o21 p20)
 		(upTo p20 p35)
 		(downTo p20 p5)
 		(leftTo p20 p21)
 		(rightTo p20 p19)
-		(oAt o22 p21)
+		(posEmpty p21)
 		(upTo p21 p36)
 		(downTo p21 p6)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(posEmpty p22)
+		(oAt o23 p22)
+		(isLight o23)
+		(isMoveable o23)
+		(onGround o23)
+		(clear o23)
 		(upTo p22 p37)
 		(downTo p22 p7)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(posEmpty p23)
+		(oAt o24 p23)
 		(upTo p23 p38)
 		(downTo p23 p8)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(posEmpty p24)
+		(oAt o25 p24)
+		(isLight o25)
+		(isMoveable o25)
+		(onGround o25)
+		(clear o25)
 		(upTo p24 p39)
 		(downTo p24 p9)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(posEmpty p25)
+		(oAt o26 p25)
+		(isHeavy o26)
+		(isMoveable o26)
+		(onGround o26)
+		(clear o26)
 		(upTo p25 p40)
 		(downTo p25 p10)
 		(leftTo p25 p26)
@@ -486,7 +499,7 @@
 		(leftTo p26 p27)
 		(rightTo p26 p25)
 		(oAt o28 p27)
-		(isHeavy o28)
+		(isLight o28)
 		(isMoveable o28)
 		(onGround o28)
 		(clear o28)
@@ -494,7 +507,7 @@
 		(downTo p27 p12)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
-		(posEmpty p28)
+		(oAt o29 p28)
 		(upTo p28 p43)
 		(downTo p28 p13)
 		(leftTo p28 p29)
@@ -517,16 +530,16 @@
 		(downTo p32 p17)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(oAt o34 p33)
-		(isHeavy o34)
-		(isMoveable o34)
-		(onGround o34)
-		(clear o34)
+		(posEmpty p33)
 		(upTo p33 p48)
 		(downTo p33 p18)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(posEmpty p34)
+		(oAt o35 p34)
+		(isHeavy o35)
+		(isMoveable o35)
+		(onGround o35)
+		(clear o35)
 		(upTo p34 p49)
 		(downTo p34 p19)
 		(leftTo p34 p35)
@@ -536,12 +549,16 @@
 		(downTo p35 p20)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(posEmpty p36)
+		(oAt o37 p36)
 		(upTo p36 p51)
 		(downTo p36 p21)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(posEmpty p37)
+		(oAt o38 p37)
+		(isHeavy o38)
+		(isMoveable o38)
+		(onGround o38)
+		(clear o38)
 		(upTo p37 p52)
 		(downTo p37 p22)
 		(leftTo p37 p38)
@@ -556,16 +573,12 @@
 		(downTo p39 p24)
 		(leftTo p39 p40)
 		(rightTo p39 p38)
-		(posEmpty p40)
+		(oAt o41 p40)
 		(upTo p40 p55)
 		(downTo p40 p25)
 		(leftTo p40 p41)
 		(rightTo p40 p39)
-		(oAt o42 p41)
-		(isLight o42)
-		(isMoveable o42)
-		(onGround o42)
-		(clear o42)
+		(posEmpty p41)
 		(upTo p41 p56)
 		(downTo p41 p26)
 		(leftTo p41 p42)
@@ -589,38 +602,30 @@
 		(downTo p45 p30)
 		(leftTo p45 p46)
 		(oAt o47 p46)
-		(isHeavy o47)
-		(isMoveable o47)
-		(onGround o47)
-		(clear o47)
 		(upTo p46 p61)
 		(downTo p46 p31)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(oAt o48 p47)
-		(isLight o48)
-		(isMoveable o48)
-		(onGround o48)
-		(clear o48)
+		(posEmpty p47)
 		(upTo p47 p62)
 		(downTo p47 p32)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(oAt o49 p48)
-		(isLight o49)
-		(isMoveable o49)
-		(onGround o49)
-		(clear o49)
+		(posEmpty p48)
 		(upTo p48 p63)
 		(downTo p48 p33)
 		(leftTo p48 p49)
 		(rightTo p48 p47)
-		(oAt o50 p49)
+		(posEmpty p49)
 		(upTo p49 p64)
 		(downTo p49 p34)
 		(leftTo p49 p50)
 		(rightTo p49 p48)
 		(oAt o51 p50)
+		(isHeavy o51)
+		(isMoveable o51)
+		(onGround o51)
+		(clear o51)
 		(upTo p50 p65)
 		(downTo p50 p35)
 		(leftTo p50 p51)
@@ -630,22 +635,34 @@
 		(downTo p51 p36)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(posEmpty p52)
+		(oAt o53 p52)
+		(isHeavy o53)
+		(isMoveable o53)
+		(onGround o53)
+		(clear o53)
 		(upTo p52 p67)
 		(downTo p52 p37)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(posEmpty p53)
+		(oAt o54 p53)
+		(isHeavy o54)
+		(isMoveable o54)
+		(onGround o54)
+		(clear o54)
 		(upTo p53 p68)
 		(downTo p53 p38)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(posEmpty p54)
+		(oAt o55 p54)
+		(isLight o55)
+		(isMoveable o55)
+		(onGround o55)
+		(clear o55)
 		(upTo p54 p69)
 		(downTo p54 p39)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(posEmpty p55)
+		(oAt o56 p55)
 		(upTo p55 p70)
 		(downTo p55 p40)
 		(leftTo p55 p56)
@@ -655,16 +672,12 @@
 		(downTo p56 p41)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(oAt o58 p57)
+		(posEmpty p57)
 		(upTo p57 p72)
 		(downTo p57 p42)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(oAt o59 p58)
-		(isHeavy o59)
-		(isMoveable o59)
-		(onGround o59)
-		(clear o59)
+		(posEmpty p58)
 		(upTo p58 p73)
 		(downTo p58 p43)
 		(leftTo p58 p59)
@@ -677,7 +690,7 @@
 		(upTo p60 p75)
 		(downTo p60 p45)
 		(leftTo p60 p61)
-		(posEmpty p61)
+		(oAt o62 p61)
 		(upTo p61 p76)
 		(downTo p61 p46)
 		(leftTo p61 p62)
@@ -687,22 +700,22 @@
 		(downTo p62 p47)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(posEmpty p63)
+		(oAt o64 p63)
 		(upTo p63 p78)
 		(downTo p63 p48)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(posEmpty p64)
+		(oAt o65 p64)
 		(upTo p64 p79)
 		(downTo p64 p49)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(oAt o66 p65)
+		(posEmpty p65)
 		(upTo p65 p80)
 		(downTo p65 p50)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(posEmpty p66)
+		(oAt o67 p66)
 		(upTo p66 p81)
 		(downTo p66 p51)
 		(leftTo p66 p67)
@@ -721,11 +734,7 @@
 		(downTo p68 p53)
 		(leftTo p68 p69)
 		(rightTo p68 p67)
-		(oAt o70 p69)
-		(isHeavy o70)
-		(isMoveable o70)
-		(onGround o70)
-		(clear o70)
+		(posEmpty p69)
 		(upTo p69 p84)
 		(downTo p69 p54)
 		(leftTo p69 p70)
@@ -739,17 +748,21 @@
 		(downTo p70 p55)
 		(leftTo p70 p71)
 		(rightTo p70 p69)
-		(posEmpty p71)
+		(oAt o72 p71)
+		(isLight o72)
+		(isMoveable o72)
+		(onGround o72)
+		(clear o72)
 		(upTo p71 p86)
 		(downTo p71 p56)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(posEmpty p72)
+		(oAt o73 p72)
 		(upTo p72 p87)
 		(downTo p72 p57)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(oAt o74 p73)
+		(posEmpty p73)
 		(upTo p73 p88)
 		(downTo p73 p58)
 		(leftTo p73 p74)
@@ -772,27 +785,27 @@
 		(downTo p77 p62)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
-		(oAt o79 p78)
+		(posEmpty p78)
 		(upTo p78 p93)
 		(downTo p78 p63)
 		(leftTo p78 p79)
 		(rightTo p78 p77)
-		(posEmpty p79)
+		(oAt o80 p79)
+		(isHeavy o80)
+		(isMoveable o80)
+		(onGround o80)
+		(clear o80)
 		(upTo p79 p94)
 		(downTo p79 p64)
 		(leftTo p79 p80)
 		(rightTo p79 p78)
-		(oAt o81 p80)
-		(isLight o81)
-		(isMoveable o81)
-		(onGround o81)
-		(clear o81)
+		(posEmpty p80)
 		(upTo p80 p95)
 		(downTo p80 p65)
 		(leftTo p80 p81)
 		(rightTo p80 p79)
 		(oAt o82 p81)
-		(isHeavy o82)
+		(isLight o82)
 		(isMoveable o82)
 		(onGround o82)
 		(clear o82)
@@ -824,12 +837,16 @@
 		(downTo p85 p70)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(posEmpty p86)
+		(oAt o87 p86)
 		(upTo p86 p101)
 		(downTo p86 p71)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
-		(posEmpty p87)
+		(oAt o88 p87)
+		(isLight o88)
+		(isMoveable o88)
+		(onGround o88)
+		(clear o88)
 		(upTo p87 p102)
 		(downTo p87 p72)
 		(leftTo p87 p88)
@@ -848,6 +865,10 @@
 		(downTo p90 p75)
 		(leftTo p90 p91)
 		(oAt o92 p91)
+		(isLight o92)
+		(isMoveable o92)
+		(onGround o92)
+		(clear o92)
 		(upTo p91 p106)
 		(downTo p91 p76)
 		(leftTo p91 p92)
@@ -868,11 +889,19 @@
 		(leftTo p94 p95)
 		(rightTo p94 p93)
 		(oAt o96 p95)
+		(isHeavy o96)
+		(isMoveable o96)
+		(onGround o96)
+		(clear o96)
 		(upTo p95 p110)
 		(downTo p95 p80)
 		(leftTo p95 p96)
 		(rightTo p95 p94)
-		(posEmpty p96)
+		(oAt o97 p96)
+		(isHeavy o97)
+		(isMoveable o97)
+		(onGround o97)
+		(clear o97)
 		(upTo p96 p111)
 		(downTo p96 p81)
 		(leftTo p96 p97)
@@ -892,21 +921,17 @@
 		(downTo p99 p84)
 		(leftTo p99 p100)
 		(rightTo p99 p98)
-		(posEmpty p100)
+		(oAt o101 p100)
 		(upTo p100 p115)
 		(downTo p100 p85)
 		(leftTo p100 p101)
 		(rightTo p100 p99)
-		(oAt o102 p101)
-		(isHeavy o102)
-		(isMoveable o102)
-		(onGround o102)
-		(clear o102)
+		(posEmpty p101)
 		(upTo p101 p116)
 		(downTo p101 p86)
 		(leftTo p101 p102)
 		(rightTo p101 p100)
-		(oAt o103 p102)
+		(posEmpty p102)
 		(upTo p102 p117)
 		(downTo p102 p87)
 		(leftTo p102 p103)
@@ -929,11 +954,7 @@
 		(downTo p106 p91)
 		(leftTo p106 p107)
 		(rightTo p106 p105)
-		(oAt o108 p107)
-		(isHeavy o108)
-		(isMoveable o108)
-		(onGround o108)
-		(clear o108)
+		(posEmpty p107)
 		(upTo p107 p122)
 		(downTo p107 p92)
 		(leftTo p107 p108)
@@ -943,23 +964,31 @@
 		(downTo p108 p93)
 		(leftTo p108 p109)
 		(rightTo p108 p107)
-		(posEmpty p109)
+		(oAt o110 p109)
+		(isHeavy o110)
+		(isMoveable o110)
+		(onGround o110)
+		(clear o110)
 		(upTo p109 p124)
 		(downTo p109 p94)
 		(leftTo p109 p110)
 		(rightTo p109 p108)
-		(posEmpty p110)
+		(oAt o111 p110)
+		(isLight o111)
+		(isMoveable o111)
+		(onGround o111)
+		(clear o111)
 		(upTo p110 p125)
 		(downTo p110 p95)
 		(leftTo p110 p111)
 		(rightTo p110 p109)
-		(oAt o112 p111)
+		(posEmpty p111)
 		(upTo p111 p126)
 		(downTo p111 p96)
 		(leftTo p111 p112)
 		(rightTo p111 p110)
 		(oAt o113 p112)
-		(isLight o113)
+		(isHeavy o113)
 		(isMoveable o113)
 		(onGround o113)
 		(clear o113)
@@ -973,11 +1002,15 @@
 		(leftTo p113 p114)
 		(rightTo p113 p112)
 		(oAt o115 p114)
+		(isLight o115)
+		(isMoveable o115)
+		(onGround o115)
+		(clear o115)
 		(upTo p114 p129)
 		(downTo p114 p99)
 		(leftTo p114 p115)
 		(rightTo p114 p113)
-		(oAt o116 p115)
+		(posEmpty p115)
 		(upTo p115 p130)
 		(downTo p115 p100)
 		(leftTo p115 p116)
@@ -987,20 +1020,12 @@
 		(downTo p116 p101)
 		(leftTo p116 p117)
 		(rightTo p116 p115)
-		(oAt o118 p117)
-		(isHeavy o118)
-		(isMoveable o118)
-		(onGround o118)
-		(clear o118)
+		(posEmpty p117)
 		(upTo p117 p132)
 		(downTo p117 p102)
 		(leftTo p117 p118)
 		(rightTo p117 p116)
-		(oAt o119 p118)
-		(isHeavy o119)
-		(isMoveable o119)
-		(onGround o119)
-		(clear o119)
+		(posEmpty p118)
 		(upTo p118 p133)
 		(downTo p118 p103)
 		(leftTo p118 p119)
@@ -1013,16 +1038,16 @@
 		(upTo p120 p135)
 		(downTo p120 p105)
 		(leftTo p120 p121)
-		(posEmpty p121)
+		(oAt o122 p121)
+		(isLight o122)
+		(isMoveable o122)
+		(onGround o122)
+		(clear o122)
 		(upTo p121 p136)
 		(downTo p121 p106)
 		(leftTo p121 p122)
 		(rightTo p121 p120)
-		(oAt o123 p122)
-		(isHeavy o123)
-		(isMoveable o123)
-		(onGround o123)
-		(clear o123)
+		(posEmpty p122)
 		(upTo p122 p137)
 		(downTo p122 p107)
 		(leftTo p122 p123)
@@ -1033,10 +1058,6 @@
 		(leftTo p123 p124)
 		(rightTo p123 p122)
 		(oAt o125 p124)
-		(isLight o125)
-		(isMoveable o125)
-		(onGround o125)
-		(clear o125)
 		(upTo p124 p139)
 		(downTo p124 p109)
 		(leftTo p124 p125)
@@ -1046,58 +1067,54 @@
 		(downTo p125 p110)
 		(leftTo p125 p126)
 		(rightTo p125 p124)
-		(oAt o127 p126)
-		(isLight o127)
-		(isMoveable o127)
-		(onGround o127)
-		(clear o127)
+		(posEmpty p126)
 		(upTo p126 p141)
 		(downTo p126 p111)
 		(leftTo p126 p127)
 		(rightTo p126 p125)
-		(oAt o128 p127)
-		(isLight o128)
-		(isMoveable o128)
-		(onGround o128)
-		(clear o128)
+		(posEmpty p127)
 		(upTo p127 p142)
 		(downTo p127 p112)
 		(leftTo p127 p128)
 		(rightTo p127 p126)
-		(posEmpty p128)
+		(oAt o129 p128)
+		(isLight o129)
+		(isMoveable o129)
+		(onGround o129)
+		(clear o129)
 		(upTo p128 p143)
 		(downTo p128 p113)
 		(leftTo p128 p129)
 		(rightTo p128 p127)
 		(oAt o130 p129)
-		(isHeavy o130)
-		(isMoveable o130)
-		(onGround o130)
-		(clear o130)
 		(upTo p129 p144)
 		(downTo p129 p114)
 		(leftTo p129 p130)
 		(rightTo p129 p128)
-		(posEmpty p130)
+		(oAt o131 p130)
+		(isLight o131)
+		(isMoveable o131)
+		(onGround o131)
+		(clear o131)
 		(upTo p130 p145)
 		(downTo p130 p115)
 		(leftTo p130 p131)
 		(rightTo p130 p129)
-		(posEmpty p131)
+		(oAt o132 p131)
 		(upTo p131 p146)
 		(downTo p131 p116)
 		(leftTo p131 p132)
 		(rightTo p131 p130)
-		(oAt o133 p132)
-		(isHeavy o133)
-		(isMoveable o133)
-		(onGround o133)
-		(clear o133)
+		(posEmpty p132)
 		(upTo p132 p147)
 		(downTo p132 p117)
 		(leftTo p132 p133)
 		(rightTo p132 p131)
-		(posEmpty p133)
+		(oAt o134 p133)
+		(isLight o134)
+		(isMoveable o134)
+		(onGround o134)
+		(clear o134)
 		(upTo p133 p148)
 		(downTo p133 p118)
 		(leftTo p133 p134)
@@ -1110,40 +1127,40 @@
 		(upTo p135 p150)
 		(downTo p135 p120)
 		(leftTo p135 p136)
-		(posEmpty p136)
+		(oAt o137 p136)
+		(isHeavy o137)
+		(isMoveable o137)
+		(onGround o137)
+		(clear o137)
 		(upTo p136 p151)
 		(downTo p136 p121)
 		(leftTo p136 p137)
 		(rightTo p136 p135)
-		(oAt o138 p137)
-		(isHeavy o138)
-		(isMoveable o138)
-		(onGround o138)
-		(clear o138)
+		(posEmpty p137)
 		(upTo p137 p152)
 		(downTo p137 p122)
 		(leftTo p137 p138)
 		(rightTo p137 p136)
-		(posEmpty p138)
+		(oAt o139 p138)
+		(isLight o139)
+		(isMoveable o139)
+		(onGround o139)
+		(clear o139)
 		(upTo p138 p153)
 		(downTo p138 p123)
 		(leftTo p138 p139)
 		(rightTo p138 p137)
-		(oAt o140 p139)
+		(posEmpty p139)
 		(upTo p139 p154)
 		(downTo p139 p124)
 		(leftTo p139 p140)
 		(rightTo p139 p138)
-		(oAt o141 p140)
-		(isLight o141)
-		(isMoveable o141)
-		(onGround o141)
-		(clear o141)
+		(posEmpty p140)
 		(upTo p140 p155)
 		(downTo p140 p125)
 		(leftTo p140 p141)
 		(rightTo p140 p139)
-		(oAt o142 p141)
+		(posEmpty p141)
 		(upTo p141 p156)
 		(downTo p141 p126)
 		(leftTo p141 p142)
@@ -1153,7 +1170,7 @@
 		(downTo p142 p127)
 		(leftTo p142 p143)
 		(rightTo p142 p141)
-		(posEmpty p143)
+		(oAt o144 p143)
 		(upTo p143 p158)
 		(downTo p143 p128)
 		(leftTo p143 p144)
@@ -1177,16 +1194,12 @@
 		(downTo p146 p131)
 		(leftTo p146 p147)
 		(rightTo p146 p145)
-		(posEmpty p147)
+		(oAt o148 p147)
 		(upTo p147 p162)
 		(downTo p147 p132)
 		(leftTo p147 p148)
 		(rightTo p147 p146)
-		(oAt o149 p148)
-		(isLight o149)
-		(isMoveable o149)
-		(onGround o149)
-		(clear o149)
+		(posEmpty p148)
 		(upTo p148 p163)
 		(downTo p148 p133)
 		(leftTo p148 p149)
@@ -1204,23 +1217,27 @@
 		(downTo p151 p136)
 		(leftTo p151 p152)
 		(rightTo p151 p150)
-		(oAt o153 p152)
+		(posEmpty p152)
 		(upTo p152 p167)
 		(downTo p152 p137)
 		(leftTo p152 p153)
 		(rightTo p152 p151)
-		(posEmpty p153)
+		(oAt o154 p153)
 		(upTo p153 p168)
 		(downTo p153 p138)
 		(leftTo p153 p154)
 		(rightTo p153 p152)
-		(posEmpty p154)
+		(oAt o155 p154)
+		(isHeavy o155)
+		(isMoveable o155)
+		(onGround o155)
+		(clear o155)
 		(upTo p154 p169)
 		(downTo p154 p139)
 		(leftTo p154 p155)
 		(rightTo p154 p153)
 		(oAt o156 p155)
-		(isLight o156)
+		(isHeavy o156)
 		(isMoveable o156)
 		(onGround o156)
 		(clear o156)
@@ -1234,7 +1251,7 @@
 		(leftTo p156 p157)
 		(rightTo p156 p155)
 		(oAt o158 p157)
-		(isHeavy o158)
+		(isLight o158)
 		(isMoveable o158)
 		(onGround o158)
 		(clear o158)
@@ -1247,22 +1264,26 @@
 		(downTo p158 p143)
 		(leftTo p158 p159)
 		(rightTo p158 p157)
-		(oAt o160 p159)
+		(posEmpty p159)
 		(upTo p159 p174)
 		(downTo p159 p144)
 		(leftTo p159 p160)
 		(rightTo p159 p158)
 		(oAt o161 p160)
+		(isLight o161)
+		(isMoveable o161)
+		(onGround o161)
+		(clear o161)
 		(upTo p160 p175)
 		(downTo p160 p145)
 		(leftTo p160 p161)
 		(rightTo p160 p159)
-		(oAt o162 p161)
+		(posEmpty p161)
 		(upTo p161 p176)
 		(downTo p161 p146)
 		(leftTo p161 p162)
 		(rightTo p161 p160)
-		(oAt o163 p162)
+		(posEmpty p162)
 		(upTo p162 p177)
 		(downTo p162 p147)
 		(leftTo p162 p163)
@@ -1281,6 +1302,10 @@
 		(downTo p165 p150)
 		(leftTo p165 p166)
 		(oAt o167 p166)
+		(isLight o167)
+		(isMoveable o167)
+		(onGround o167)
+		(clear o167)
 		(upTo p166 p181)
 		(downTo p166 p151)
 		(leftTo p166 p167)
@@ -1290,37 +1315,37 @@
 		(downTo p167 p152)
 		(leftTo p167 p168)
 		(rightTo p167 p166)
-		(oAt o169 p168)
-		(isLight o169)
-		(isMoveable o169)
-		(onGround o169)
-		(clear o169)
+		(posEmpty p168)
 		(upTo p168 p183)
 		(downTo p168 p153)
 		(leftTo p168 p169)
 		(rightTo p168 p167)
-		(posEmpty p169)
+		(oAt o170 p169)
 		(upTo p169 p184)
 		(downTo p169 p154)
 		(leftTo p169 p170)
 		(rightTo p169 p168)
-		(oAt o171 p170)
+		(posEmpty p170)
 		(upTo p170 p185)
 		(downTo p170 p155)
 		(leftTo p170 p171)
 		(rightTo p170 p169)
-		(oAt o172 p171)
+		(posEmpty p171)
 		(upTo p171 p186)
 		(downTo p171 p156)
 		(leftTo p171 p172)
 		(rightTo p171 p170)
-		(posEmpty p172)
+		(oAt o173 p172)
+		(isHeavy o173)
+		(isMoveable o173)
+		(onGround o173)
+		(clear o173)
 		(upTo p172 p187)
 		(downTo p172 p157)
 		(leftTo p172 p173)
 		(rightTo p172 p171)
 		(oAt o174 p173)
-		(isHeavy o174)
+		(isLight o174)
 		(isMoveable o174)
 		(onGround o174)
 		(clear o174)
@@ -1328,12 +1353,16 @@
 		(downTo p173 p158)
 		(leftTo p173 p174)
 		(rightTo p173 p172)
-		(oAt o175 p174)
+		(posEmpty p174)
 		(upTo p174 p189)
 		(downTo p174 p159)
 		(leftTo p174 p175)
 		(rightTo p174 p173)
-		(posEmpty p175)
+		(oAt o176 p175)
+		(isLight o176)
+		(isMoveable o176)
+		(onGround o176)
+		(clear o176)
 		(upTo p175 p190)
 		(downTo p175 p160)
 		(leftTo p175 p176)
@@ -1348,7 +1377,7 @@
 		(downTo p177 p162)
 		(leftTo p177 p178)
 		(rightTo p177 p176)
-		(posEmpty p178)
+		(oAt o179 p178)
 		(upTo p178 p193)
 		(downTo p178 p163)
 		(leftTo p178 p179)
@@ -1361,11 +1390,7 @@
 		(upTo p180 p195)
 		(downTo p180 p165)
 		(leftTo p180 p181)
-		(oAt o182 p181)
-		(isHeavy o182)
-		(isMoveable o182)
-		(onGround o182)
-		(clear o182)
+		(posEmpty p181)
 		(upTo p181 p196)
 		(downTo p181 p166)
 		(leftTo p181 p182)
@@ -1375,7 +1400,11 @@
 		(downTo p182 p167)
 		(leftTo p182 p183)
 		(rightTo p182 p181)
-		(posEmpty p183)
+		(oAt o184 p183)
+		(isLight o184)
+		(isMoveable o184)
+		(onGround o184)
+		(clear o184)
 		(upTo p183 p198)
 		(downTo p183 p168)
 		(leftTo p183 p184)
@@ -1391,43 +1420,39 @@
 		(leftTo p185 p186)
 		(rightTo p185 p184)
 		(oAt o187 p186)
+		(isHeavy o187)
+		(isMoveable o187)
+		(onGround o187)
+		(clear o187)
 		(upTo p186 p201)
 		(downTo p186 p171)
 		(leftTo p186 p187)
 		(rightTo p186 p185)
-		(oAt o188 p187)
-		(isHeavy o188)
-		(isMoveable o188)
-		(onGround o188)
-		(clear o188)
+		(posEmpty p187)
 		(upTo p187 p202)
 		(downTo p187 p172)
 		(leftTo p187 p188)
 		(rightTo p187 p186)
-		(oAt o189 p188)
-		(isLight o189)
-		(isMoveable o189)
-		(onGround o189)
-		(clear o189)
+		(posEmpty p188)
 		(upTo p188 p203)
 		(downTo p188 p173)
 		(leftTo p188 p189)
 		(rightTo p188 p187)
-		(posEmpty p189)
+		(oAt o190 p189)
+		(isLight o190)
+		(isMoveable o190)
+		(onGround o190)
+		(clear o190)
 		(upTo p189 p204)
 		(downTo p189 p174)
 		(leftTo p189 p190)
 		(rightTo p189 p188)
-		(oAt o191 p190)
+		(posEmpty p190)
 		(upTo p190 p205)
 		(downTo p190 p175)
 		(leftTo p190 p191)
 		(rightTo p190 p189)
 		(oAt o192 p191)
-		(isLight o192)
-		(isMoveable o192)
-		(onGround o192)
-		(clear o192)
 		(upTo p191 p206)
 		(downTo p191 p176)
 		(leftTo p191 p192)
@@ -1450,7 +1475,7 @@
 		(upTo p195 p210)
 		(downTo p195 p180)
 		(leftTo p195 p196)
-		(posEmpty p196)
+		(oAt o197 p196)
 		(upTo p196 p211)
 		(downTo p196 p181)
 		(leftTo p196 p197)
@@ -1465,11 +1490,7 @@
 		(downTo p198 p183)
 		(leftTo p198 p199)
 		(rightTo p198 p197)
-		(oAt o200 p199)
-		(isHeavy o200)
-		(isMoveable o200)
-		(onGround o200)
-		(clear o200)
+		(posEmpty p199)
 		(upTo p199 p214)
 		(downTo p199 p184)
 		(leftTo p199 p200)
@@ -1480,10 +1501,6 @@
 		(leftTo p200 p201)
 		(rightTo p200 p199)
 		(oAt o202 p201)
-		(isLight o202)
-		(isMoveable o202)
-		(onGround o202)
-		(clear o202)
 		(upTo p201 p216)
 		(downTo p201 p186)
 		(leftTo p201 p202)
@@ -1494,10 +1511,6 @@
 		(leftTo p202 p203)
 		(rightTo p202 p201)
 		(oAt o204 p203)
-		(isLight o204)
-		(isMoveable o204)
-		(onGround o204)
-		(clear o204)
 		(upTo p203 p218)
 		(downTo p203 p188)
 		(leftTo p203 p204)
@@ -1511,20 +1524,12 @@
 		(downTo p204 p189)
 		(leftTo p204 p205)
 		(rightTo p204 p203)
-		(oAt o206 p205)
-		(isHeavy o206)
-		(isMoveable o206)
-		(onGround o206)
-		(clear o206)
+		(posEmpty p205)
 		(upTo p205 p220)
 		(downTo p205 p190)
 		(leftTo p205 p206)
 		(rightTo p205 p204)
-		(oAt o207 p206)
-		(isHeavy o207)
-		(isMoveable o207)
-		(onGround o207)
-		(clear o207)
+		(posEmpty p206)
 		(upTo p206 p221)
 		(downTo p206 p191)
 		(leftTo p206 p207)
@@ -1535,6 +1540,10 @@
 		(leftTo p207 p208)
 		(rightTo p207 p206)
 		(oAt o209 p208)
+		(isLight o209)
+		(isMoveable o209)
+		(onGround o209)
+		(clear o209)
 		(upTo p208 p223)
 		(downTo p208 p193)
 		(leftTo p208 p209)
@@ -1603,6 +1612,6 @@
 		(rightTo p224 p223)
     )
     (:goal
-		(rAt r p52)
+		(rAt r p41)
     )
     )
