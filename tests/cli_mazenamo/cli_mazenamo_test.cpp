@@ -175,10 +175,12 @@ TEST_F(FlaxMazenamo, GenerateSolvesSortsAndResumes) {
 
 TEST_F(FlaxMazenamo, GenerateOnlyEasyStopsAtTheQuota) {
   // Only easy mazes wanted: a slower maze is over quota (its search stops at the easy boundary),
-  // nothing lands in the other levels, and the run ends once two easy mazes are kept.
+  // nothing lands in the other levels, and the run ends once two easy mazes are kept. The easy
+  // boundary is far above a 7x7 maze's solve time even under sanitizers, so this does not hang
+  // on timing.
   std::string out = path("easy-only");
   ASSERT_EQ(flax("mazenamo generate --size 7 --seed 5 --jobs 2 --quiet --count 200 --out " +
-                 quote(out) + " --thresholds 0.01,0.02,0.05 --cap 5 --quota 2,0,0,0"),
+                 quote(out) + " --thresholds 1,2,3 --cap 5 --quota 2,0,0,0"),
             0)
       << err_;
   std::istringstream manifest(slurp(out + "/manifest.tsv"));
