@@ -17,6 +17,7 @@ for dom in "$shared"/ipc/*/domain.pddl; do
 done
 for name in mazenamo sokomindplus difficultlogistics; do
   dom="$shared/reference/domains/$name.pddl"
-  first=$(find "$shared/reference/$name" -name '*.pddl' | sort | head -n 1)
+  # awk reads all of its input: head would exit early and kill sort with SIGPIPE under pipefail.
+  first=$(find "$shared/reference/$name" -name '*.pddl' | sort | awk 'NR == 1')
   [ -n "$first" ] && { cat "$dom"; printf '\0'; cat "$first"; } > "$out/seed_ref_$name"
 done
