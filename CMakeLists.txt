@@ -47,7 +47,6 @@ function(flax_room room)
     target_include_directories(flax_${room} PUBLIC ${CMAKE_SOURCE_DIR}/include
                                PRIVATE ${CMAKE_SOURCE_DIR}/src)
     target_link_libraries(flax_${room} PUBLIC ${ARGN})
-    target_compile_definitions(flax_${room} PRIVATE FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   else()
     add_library(flax_${room} INTERFACE)
     target_include_directories(flax_${room} INTERFACE ${CMAKE_SOURCE_DIR}/include)
@@ -64,6 +63,10 @@ flax_room(rules flax_pddl nlohmann_json::nlohmann_json)
 flax_room(mazenamo flax_pddl flax_plan PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 flax_room(methods flax_search flax_plan flax_learn flax_rules flax_mazenamo)
 flax_room(bench flax_methods)
+# Only the data locator needs the source tree's path; keeping it off every other file's command
+# line lets a compiler cache share objects between checkouts.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/methods/data_files.cpp PROPERTIES
+                            COMPILE_DEFINITIONS FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_library(flax_core INTERFACE)
 target_link_libraries(flax_core INTERFACE flax_bench flax_methods flax_mazenamo flax_rules
                       flax_learn flax_search flax_ground flax_plan flax_pddl)
@@ -73,7 +76,6 @@ file(GLOB FLAX_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(flax ${FLAX_CLI_SOURCES})
 target_include_directories(flax PRIVATE src)
 target_link_libraries(flax PRIVATE flax_core)
-target_compile_definitions(flax PRIVATE FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Tests: one GoogleTest executable per folder of tests/.
 enable_testing()
