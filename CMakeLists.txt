@@ -96,9 +96,10 @@ foreach(dir ${FLAX_TEST_DIRS})
       else()
         target_link_libraries(test_${room} PRIVATE flax_core GTest::gtest GTest::gtest_main)
       endif()
+      # tests/data is in the repository; ../shared may be absent (tests/test_data.hpp).
       target_compile_definitions(test_${room} PRIVATE
         FLAX_SHARED_DIR="${FLAX_SHARED_DIR}" FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-        FLAX_BINARY="$<TARGET_FILE:flax>")
+        FLAX_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data" FLAX_BINARY="$<TARGET_FILE:flax>")
       if(room MATCHES "^cli")
         add_dependencies(test_${room} flax)
       endif()
@@ -118,6 +119,7 @@ if(FLAX_BENCHMARKS)
     target_include_directories(bench_${name} PRIVATE src)
     target_link_libraries(bench_${name} PRIVATE flax_core benchmark::benchmark)
     target_compile_definitions(bench_${name} PRIVATE
-      FLAX_SHARED_DIR="${FLAX_SHARED_DIR}" FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+      FLAX_SHARED_DIR="${FLAX_SHARED_DIR}" FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      FLAX_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
   endforeach()
 endif()

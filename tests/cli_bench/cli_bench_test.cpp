@@ -177,11 +177,11 @@ TEST_F(CliBench, RealPlannerOnTwoReferenceTasks) {
       help.output.find("--method") == std::string::npos) {
     GTEST_SKIP() << "flax plan has no --method/--stats-json yet";
   }
-  std::string shared = FLAX_SHARED_DIR;
+  std::string reference = FLAX_TEST_DATA_DIR "/reference";
   std::string out = dir_ + "/real.jsonl";
-  Result run = run_shell(flax() + " bench --suite " + shared +
-                         "/reference/mazenamo/10x10_easy --domain " + shared +
-                         "/reference/domains/mazenamo.pddl --first 2 --method pure --jobs 2 "
+  Result run = run_shell(flax() + " bench --suite " + reference +
+                         "/mazenamo/10x10_easy --domain " + reference +
+                         "/domains/mazenamo.pddl --first 2 --method pure --jobs 2 "
                          "--no-progress --out " + out + kMemory);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   auto rows = read_results(out).rows;

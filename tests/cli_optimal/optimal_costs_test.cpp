@@ -1,13 +1,15 @@
-// A* with LM-cut is optimal: on the IPC tasks of shared/ipc/optimal_costs.tsv, astar-lmcut returns
-// a plan of exactly the listed optimal cost, which the validator accepts at that cost.
+// A* with LM-cut is optimal: on the IPC tasks of ipc/optimal_costs.tsv, astar-lmcut returns a plan
+// of exactly the listed optimal cost, which the validator accepts at that cost.
 //
 // OptimalCosts/* runs the tasks Fast Downward solved within 2 s (fd_wall_s <= 2.0), each with a
-// generous time and node cap: a timeout fails loudly instead of skipping. At the end a table of
-// our expansions next to Fast Downward's (same heuristic) is printed; a large excess would point
-// to a weak LM-cut.
+// generous time and node cap: a timeout fails loudly instead of skipping. Data/* are the tasks
+// copied into tests/data (every clone runs them), Shared/* the rest of ../shared's table (where
+// it exists). At the end a table of our expansions next to Fast Downward's (same heuristic) is
+// printed; a large excess would point to a weak LM-cut.
 //
-// DISABLED_AllIpcTasks/* runs all 99 tasks with FLAX_OPTIMAL_TIME_LIMIT seconds each (default
-// 60) and prints the same table plus the count solved optimally:
+// DISABLED_AllIpcTasks/* runs all 99 tasks of ../shared (those of tests/data without it) with
+// FLAX_OPTIMAL_TIME_LIMIT seconds each (default 60) and prints the same table plus the count
+// solved optimally:
 //   test_cli_optimal --gtest_also_run_disabled_tests --gtest_filter='*AllIpcTasks*'
 #include <gtest/gtest.h>
 
@@ -25,45 +27,25 @@
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
 #include "flax/search.hpp"
+#include "test_data.hpp"
 
 namespace flax {
 namespace {
 
-struct IpcTask {
-  std::string domain_file;
-  std::string problem_file;
-  int64_t optimal_cost = 0;
-  int64_t fd_expansions = 0;
-  double fd_wall_s = 0;
-};
+using testing::IpcTask;
 
-// gtest prints the parameter of a failing test; the task's file says it all.
-void PrintTo(const IpcTask& task, std::ostream* os) { *os << task.problem_file; }
-
-std::string ipc_dir() { return std::string(FLAX_SHARED_DIR) + "/ipc/"; }
-
+// The whole table: ../shared's, or tests/data's where ../shared is missing.
 std::vector<IpcTask> read_table() {
-  std::vector<IpcTask> tasks;
-  std::ifstream in(ipc_dir() + "optimal_costs.tsv");
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::istringstream fields(line);
-    IpcTask task;
-    fields >> task.domain_file >> task.problem_file >> task.optimal_cost >> task.fd_expansions >>
-        task.fd_wall_s;
-    if (fields) tasks.push_back(task);
-  }
-  return tasks;
+  return testing::have_shared() ? testing::read_ipc_table(testing::shared("ipc/optimal_costs.tsv"))
+                                : testing::data_ipc_tasks();
 }
 
-std::vector<IpcTask> quick_tasks() {
-  std::vector<IpcTask> quick;
-  for (const IpcTask& task : read_table()) {
-    if (task.fd_wall_s <= 2.0) quick.push_back(task);
+std::vector<IpcTask> quick(const std::vector<IpcTask>& tasks) {
+  std::vector<IpcTask> out;
+  for (const IpcTask& task : tasks) {
+    if (task.fd_wall_s <= 2.0) out.push_back(task);
   }
-  return quick;
+  return out;
 }
 
 struct Outcome {
@@ -102,7 +84,7 @@ void solve_optimally(const IpcTask& entry, double time_limit_s, int64_t node_lim
     outcomes().push_back(outcome);
   };
 
-  LiftedTask task = load_task(ipc_dir() + entry.domain_file, ipc_dir() + entry.problem_file);
+  LiftedTask task = load_task(entry.domain_path(), entry.problem_path());
   Deadline deadline = Deadline::in_seconds(time_limit_s);
   GroundingResult grounded = ground(task, deadline);
   if (grounded.status != GroundingStatus::kOk) {
@@ -185,20 +167,33 @@ TEST_P(AllIpcTasks, AstarLmcutFindsOptimalPlan) {
 }
 
 std::string param_name(const ::testing::TestParamInfo<IpcTask>& info) {
-  std::string name = task_name(info.param);
-  for (char& c : name) {
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  }
-  return name;
+  return testing::ipc_test_name(info.param);
 }
 
-INSTANTIATE_TEST_SUITE_P(Ipc, OptimalCosts, ::testing::ValuesIn(quick_tasks()), param_name);
+INSTANTIATE_TEST_SUITE_P(Data, OptimalCosts, ::testing::ValuesIn(quick(testing::data_ipc_tasks())),
+                         param_name);
+// Empty without ../shared; OptimalCostsTable.HasTheListedTasks then says so.
+INSTANTIATE_TEST_SUITE_P(Shared, OptimalCosts,
+                         ::testing::ValuesIn(quick(testing::shared_only_ipc_tasks())), param_name);
 INSTANTIATE_TEST_SUITE_P(DISABLED_Ipc, AllIpcTasks, ::testing::ValuesIn(read_table()),
                          param_name);
 
 TEST(OptimalCostsTable, HasTheListedTasks) {
-  EXPECT_EQ(read_table().size(), 99U);
-  EXPECT_GE(quick_tasks().size(), 70U);
+  FLAX_SKIP_WITHOUT_SHARED("OptimalCosts on the quick tasks of ../shared/ipc/optimal_costs.tsv "
+                           "(only Data/*, those of tests/data, ran)");
+  const std::vector<IpcTask> all = read_table();
+  EXPECT_EQ(all.size(), 99U);
+  EXPECT_GE(quick(all).size(), 70U);
+}
+
+TEST(OptimalCostsTable, TestDataHasQuickTasksOfActionCostDomains) {
+  const std::vector<IpcTask> copied = quick(testing::data_ipc_tasks());
+  EXPECT_GE(copied.size(), 12U);
+  int costly = 0;
+  for (const IpcTask& task : copied) {
+    costly += load_task(task.domain_path(), task.problem_path()).uses_action_costs();
+  }
+  EXPECT_GE(costly, 2) << "Data/* must cover action costs too";
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 // End-to-end planning: parse, ground, search, validate, on IPC and MazeNamo tasks, and the
 // `flax plan` command's output, statistics and exit codes.
 //
-// IpcEasy/*: the tasks of shared/ipc/optimal_costs.tsv on which Fast Downward's A* (LM-cut)
-// expanded at most kEasyExpansions states. lama-first and gbfs-ff must return plans the validator
+// IpcEasy/*: the tasks of ipc/optimal_costs.tsv on which Fast Downward's A* (LM-cut) expanded at
+// most kEasyExpansions states: Data/* those copied into tests/data, Shared/* the rest of
+// ../shared's table where it exists. lama-first and gbfs-ff must return plans the validator
 // accepts; astar-blind, wherever it finishes within kBlindNodeLimit expansions and 2 s, must return
 // exactly the listed optimal cost. IpcBlind.MustFinish names tasks where it has to finish.
 #include <gtest/gtest.h>
@@ -22,6 +23,7 @@
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
 #include "flax/search.hpp"
+#include "test_data.hpp"
 
 namespace flax {
 namespace {
@@ -29,34 +31,20 @@ namespace {
 constexpr int64_t kEasyExpansions = 300;
 constexpr int64_t kBlindNodeLimit = 300000;
 
-struct IpcTask {
-  std::string domain_file, problem_file;
-  int64_t optimal_cost = 0, fd_expansions = 0;
-  double fd_wall_s = 0;
-};
+using testing::IpcTask;
 
-std::string shared(const std::string& rest) { return std::string(FLAX_SHARED_DIR) + "/" + rest; }
+std::string data(const std::string& rest) { return testing::test_data(rest); }
 
-std::vector<IpcTask> easy_ipc_tasks() {
-  std::vector<IpcTask> tasks;
-  std::ifstream in(shared("ipc/optimal_costs.tsv"));
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    IpcTask t;
-    fields >> t.domain_file >> t.problem_file >> t.optimal_cost >> t.fd_expansions >> t.fd_wall_s;
-    if (fields && t.fd_expansions <= kEasyExpansions) tasks.push_back(t);
+std::vector<IpcTask> easy(const std::vector<IpcTask>& tasks) {
+  std::vector<IpcTask> out;
+  for (const IpcTask& t : tasks) {
+    if (t.fd_expansions <= kEasyExpansions) out.push_back(t);
   }
-  return tasks;
+  return out;
 }
 
 std::string test_name(const ::testing::TestParamInfo<IpcTask>& info) {
-  std::string name = info.param.problem_file;
-  for (char& c : name) {
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  }
-  return name;
+  return testing::ipc_test_name(info.param);
 }
 
 class IpcEasy : public ::testing::TestWithParam<IpcTask> {};
@@ -69,7 +57,7 @@ Plan to_plan(const GroundTask& task, const std::vector<int32_t>& ops) {
 
 TEST_P(IpcEasy, BlindIsOptimalAndSatisficingPlansValidate) {
   const IpcTask& t = GetParam();
-  const LiftedTask lifted = load_task(shared("ipc/" + t.domain_file), shared("ipc/" + t.problem_file));
+  const LiftedTask lifted = load_task(t.domain_path(), t.problem_path());
   GroundingResult grounding = ground(lifted);
   ASSERT_EQ(grounding.status, GroundingStatus::kOk);
   for (const char* engine : {"astar-blind", "lama-first", "gbfs-ff"}) {
@@ -98,7 +86,17 @@ TEST_P(IpcEasy, BlindIsOptimalAndSatisficingPlansValidate) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, IpcEasy, ::testing::ValuesIn(easy_ipc_tasks()), test_name);
+INSTANTIATE_TEST_SUITE_P(Data, IpcEasy, ::testing::ValuesIn(easy(testing::data_ipc_tasks())),
+                         test_name);
+// Empty without ../shared; IpcEasyShared.Table then says so.
+INSTANTIATE_TEST_SUITE_P(Shared, IpcEasy,
+                         ::testing::ValuesIn(easy(testing::shared_only_ipc_tasks())), test_name);
+
+TEST(IpcEasyShared, Table) {
+  FLAX_SKIP_WITHOUT_SHARED("IpcEasy on the easy tasks of ../shared/ipc/optimal_costs.tsv "
+                           "(only Data/*, those of tests/data, ran)");
+  EXPECT_GE(easy(testing::shared_only_ipc_tasks()).size(), 40u);
+}
 
 TEST(IpcBlind, MustFinish) {
   const std::vector<std::pair<std::string, int64_t>> tasks = {
@@ -109,7 +107,7 @@ TEST(IpcBlind, MustFinish) {
   for (const auto& [problem, optimal] : tasks) {
     const std::string domain_dir = problem.substr(0, problem.find('/'));
     const LiftedTask lifted =
-        load_task(shared("ipc/" + domain_dir + "/domain.pddl"), shared("ipc/" + problem));
+        load_task(data("ipc/" + domain_dir + "/domain.pddl"), data("ipc/" + problem));
     GroundingResult grounding = ground(lifted);
     ASSERT_EQ(grounding.status, GroundingStatus::kOk) << problem;
     SearchOptions options;
@@ -124,8 +122,8 @@ TEST(IpcBlind, MustFinish) {
 
 TEST(MazeNamo, LamaFirstSolvesEasyTaskWithValidPlan) {
   const LiftedTask lifted =
-      load_task(shared("reference/domains/mazenamo.pddl"),
-                shared("reference/mazenamo/10x10_easy/mazenamo_problem_0.pddl"));
+      load_task(data("reference/domains/mazenamo.pddl"),
+                data("reference/mazenamo/10x10_easy/mazenamo_problem_0.pddl"));
   GroundingResult grounding = ground(lifted);
   ASSERT_EQ(grounding.status, GroundingStatus::kOk);
   for (const char* engine : {"lama-first", "gbfs-ff"}) {

@@ -14,8 +14,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kShared = FLAX_SHARED_DIR;
-const std::string kMazeDomain = kShared + "/reference/domains/mazenamo.pddl";
+const std::string kData = FLAX_TEST_DATA_DIR;  // tests/data: copies of ../shared files
+const std::string kMazeDomain = kData + "/reference/domains/mazenamo.pddl";
 
 struct Outcome {
   int exit_code = -1;
@@ -172,7 +172,7 @@ TEST_F(FlaxValidate, MissingArgumentIsAUsageError) {
 }
 
 TEST_F(FlaxValidate, ActionCostsOnAnIpcTask) {
-  const std::string dir = kShared + "/ipc/elevators-opt08-strips/";
+  const std::string dir = kData + "/ipc/elevators-opt08-strips/";
   const std::string plan = write("elevators.txt",
                                  "(move-up-fast fast0 n0 n4)\n(move-down-fast fast0 n4 n2)\n"
                                  "(move-down-slow slow0-0 n2 n1)\n");
@@ -189,7 +189,7 @@ TEST_F(FlaxValidate, ReferenceProblemWithAHandPlan) {
   // 10x10_easy problem 0: the robot on p65 facing down must reach p33. It picks up the light box
   // east of it, sets it down further east, and pushes the heavy box on p46 two cells up to clear
   // the way west.
-  const std::string problem = kShared + "/reference/mazenamo/10x10_easy/mazenamo_problem_0.pddl";
+  const std::string problem = kData + "/reference/mazenamo/10x10_easy/mazenamo_problem_0.pddl";
   const std::string plan = write("reference.txt", R"((TurnLeftWhenDown r)
 (TurnLeftWhenRight r)
 (MoveForwardWhenUp r p65 p55)

@@ -19,8 +19,6 @@
 
 namespace flax::testing {
 
-inline std::string shared_dir() { return FLAX_SHARED_DIR; }
-
 inline LiftedTask task_from_text(const std::string& domain, const std::string& problem) {
   return parse_problem(problem, "<problem>", parse_domain(domain, "<domain>"));
 }

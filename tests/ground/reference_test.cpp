@@ -1,5 +1,5 @@
-// Grounding on the shared reference tasks: Fast Downward's operator counts on MazeNamo, the
-// MazeNamo variables, permutation invariance, and every IPC task.
+// Grounding on the reference tasks: Fast Downward's operator counts on MazeNamo, the MazeNamo
+// variables, permutation invariance (tests/data), and every IPC task (../shared, where it exists).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -10,11 +10,12 @@
 #include "flax/ground_task.hpp"
 #include "flax/pddl.hpp"
 #include "ground/ground_checks.hpp"
+#include "test_data.hpp"
 
 namespace flax {
 namespace {
 
-using testing::shared_dir;
+using testing::test_data;
 
 struct FdRow {
   std::string suite, problem;
@@ -22,7 +23,7 @@ struct FdRow {
 };
 
 std::vector<FdRow> fd_rows() {
-  std::ifstream in(shared_dir() + "/reference/fd_lama_first_10x10.tsv");
+  std::ifstream in(test_data("reference/fd_lama_first_10x10.tsv"));
   std::string line;
   std::getline(in, line);
   std::vector<FdRow> rows;
@@ -36,12 +37,12 @@ std::vector<FdRow> fd_rows() {
 }
 
 std::shared_ptr<const Domain> mazenamo_domain() {
-  static auto domain = load_domain(shared_dir() + "/reference/domains/mazenamo.pddl");
+  static auto domain = load_domain(test_data("reference/domains/mazenamo.pddl"));
   return domain;
 }
 
 LiftedTask mazenamo(const std::string& suite, const std::string& problem) {
-  const std::string path = shared_dir() + "/reference/mazenamo/" + suite + "/" + problem;
+  const std::string path = test_data("reference/mazenamo/" + suite + "/" + problem);
   return parse_problem(read_file(path), path, mazenamo_domain());
 }
 
@@ -117,7 +118,7 @@ TEST(GroundReference, SameGroundingWhateverTheInputOrder) {
   std::vector<LiftedTask> tasks;
   tasks.push_back(mazenamo("10x10_easy", "mazenamo_problem_0.pddl"));
   for (const char* dir : {"depot", "tidybot-opt11-strips", "elevators-opt08-strips", "mprime"}) {
-    const std::string base = shared_dir() + "/ipc/" + dir + "/";
+    const std::string base = test_data("ipc/" + std::string(dir) + "/");
     tasks.push_back(load_task(base + "domain.pddl",
                               base + (std::string(dir) == "mprime" ? "prob01.pddl" : "p01.pddl")));
   }
@@ -136,28 +137,13 @@ TEST(GroundReference, SameGroundingWhateverTheInputOrder) {
   }
 }
 
-std::vector<std::pair<std::string, std::string>> ipc_tasks() {
-  std::ifstream in(shared_dir() + "/ipc/optimal_costs.tsv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::pair<std::string, std::string>> tasks;
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    std::string domain, problem;
-    fields >> domain >> problem;
-    tasks.emplace_back(domain, problem);
-  }
-  return tasks;
-}
-
-// Every IPC task grounds; the first task of each domain is also walked against STRIPS.
-TEST(GroundReference, EveryIpcTaskGrounds) {
-  const auto tasks = ipc_tasks();
-  ASSERT_GE(tasks.size(), 90u);
+// Grounds every task of an optimal_costs.tsv under `ipc`; the first task of each domain is also
+// walked against STRIPS.
+void ground_every_task(const std::string& ipc) {
   std::string previous_domain;
-  for (const auto& [domain, problem] : tasks) {
-    SCOPED_TRACE(problem);
-    LiftedTask task = load_task(shared_dir() + "/ipc/" + domain, shared_dir() + "/ipc/" + problem);
+  for (const testing::IpcTask& t : testing::read_ipc_table(ipc + "optimal_costs.tsv")) {
+    SCOPED_TRACE(t.problem_file);
+    LiftedTask task = load_task(t.domain_path(), t.problem_path());
     GroundingResult r = ground(task);
     ASSERT_EQ(r.status, GroundingStatus::kOk) << r.reason;
     EXPECT_GT(r.stats.operators, 0);
@@ -165,12 +151,23 @@ TEST(GroundReference, EveryIpcTaskGrounds) {
               !task.uses_action_costs() ||
                   std::all_of(r.task.operators.begin(), r.task.operators.end(),
                               [](const GroundOperator& op) { return op.cost == 1; }));
-    if (domain != previous_domain) {
+    if (t.domain_file != previous_domain) {
       testing::check_contract(r.task);
       testing::check_against_strips(task, r.task, 2, 25, 11);
     }
-    previous_domain = domain;
+    previous_domain = t.domain_file;
   }
+}
+
+TEST(GroundReference, EveryCopiedIpcTaskGrounds) {
+  ASSERT_GE(testing::data_ipc_tasks().size(), 15u);
+  ground_every_task(test_data("ipc/"));
+}
+
+TEST(GroundReference, EveryIpcTaskGrounds) {
+  FLAX_SKIP_WITHOUT_SHARED("grounding every IPC task of ../shared/ipc");
+  ASSERT_GE(testing::read_ipc_table(testing::shared("ipc/optimal_costs.tsv")).size(), 90u);
+  ground_every_task(testing::shared("ipc/"));
 }
 
 }  // namespace

@@ -126,7 +126,7 @@ TEST(RelationalGraph, RefusesTernaryPredicates) {
 }
 
 TEST(RelationalGraph, MazeNamoTaskShape) {
-  const std::string root = FLAX_SHARED_DIR "/reference";
+  const std::string root = FLAX_TEST_DATA_DIR "/reference";
   const LiftedTask task = load_task(root + "/domains/mazenamo.pddl",
                                     root + "/mazenamo/10x10_train/mazenamo_problem_300.pddl");
   const Vocabulary vocabulary = Vocabulary::from_tasks({&task});

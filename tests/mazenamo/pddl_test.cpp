@@ -6,17 +6,16 @@
 #include "flax/errors.hpp"
 #include "flax/mazenamo.hpp"
 #include "flax/pddl.hpp"
+#include "test_data.hpp"
 
 namespace flax::mazenamo {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kReference = std::string(FLAX_SHARED_DIR) + "/reference";
-
-std::vector<fs::path> reference_problems() {
+std::vector<fs::path> reference_problems(const std::string& reference) {
   std::vector<fs::path> files;
-  for (const auto& entry : fs::recursive_directory_iterator(kReference + "/mazenamo")) {
+  for (const auto& entry : fs::recursive_directory_iterator(reference + "/mazenamo")) {
     if (entry.path().extension() == ".pddl") files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
@@ -24,16 +23,16 @@ std::vector<fs::path> reference_problems() {
 }
 
 TEST(MazenamoDomain, BuiltInCopyEqualsShippedAndReference) {
+  const std::string reference_domain = testing::test_data("reference/domains/mazenamo.pddl");
   EXPECT_EQ(domain_pddl(), read_file(std::string(FLAX_SOURCE_DIR) + "/data/domains/mazenamo.pddl"));
-  EXPECT_EQ(domain_pddl(), read_file(kReference + "/domains/mazenamo.pddl"));
-  EXPECT_EQ(*builtin_domain(), *load_domain(kReference + "/domains/mazenamo.pddl"));
+  EXPECT_EQ(domain_pddl(), read_file(reference_domain));
+  EXPECT_EQ(*builtin_domain(), *load_domain(reference_domain));
 }
 
-// Every reference task read back as a map and written again: the same text, byte for byte,
-// and so (parsed) an equal LiftedTask.
-TEST(MazenamoPddl, EveryReferenceTaskRoundTrips) {
-  std::vector<fs::path> files = reference_problems();
-  ASSERT_GE(files.size(), 900u);
+// Every reference task under `reference` read back as a map and written again: the same text,
+// byte for byte, and so (parsed) an equal LiftedTask. Returns the number checked.
+int check_round_trips(const std::string& reference) {
+  std::vector<fs::path> files = reference_problems(reference);
   auto domain = builtin_domain();
   int checked = 0;
   for (const fs::path& file : files) {
@@ -48,7 +47,16 @@ TEST(MazenamoPddl, EveryReferenceTaskRoundTrips) {
     }
     ++checked;
   }
-  EXPECT_EQ(checked, static_cast<int>(files.size()));
+  return checked;
+}
+
+TEST(MazenamoPddl, TestDataReferenceTasksRoundTrip) {
+  EXPECT_GE(check_round_trips(testing::test_data("reference")), 44);
+}
+
+TEST(MazenamoPddl, EveryReferenceTaskRoundTrips) {
+  FLAX_SKIP_WITHOUT_SHARED("the round trip of all 900 reference tasks of ../shared");
+  EXPECT_GE(check_round_trips(testing::shared("reference")), 900);
 }
 
 TEST(MazenamoPddl, StackedAndHeldBoxesRoundTrip) {

@@ -229,11 +229,16 @@ TEST(Methods, UnsolvableFullTaskIsReportedAsSuch) {
   }
 }
 
+// A hard 10x10 reference task (tests/data).
+LiftedTask expert_task_0() {
+  const std::string reference = FLAX_TEST_DATA_DIR "/reference/";
+  return load_task(reference + "domains/mazenamo.pddl",
+                   reference + "mazenamo/10x10_expert/mazenamo_problem_0.pddl");
+}
+
 TEST(Methods, BudgetIsHonoured) {
   // A hard 10x10 task with a budget far too small to solve it: every method stops on time.
-  LiftedTask task = load_task(std::string(FLAX_SHARED_DIR) + "/reference/domains/mazenamo.pddl",
-                              std::string(FLAX_SHARED_DIR) +
-                                  "/reference/mazenamo/10x10_expert/mazenamo_problem_0.pddl");
+  LiftedTask task = expert_task_0();
   for (Method m : {Method::kPure, Method::kFlax}) {
     MethodOptions options = options_for(m);
     options.scorer = scorer({});
@@ -252,9 +257,7 @@ TEST(Methods, BudgetIsHonoured) {
 TEST(Methods, PaperFaithfulStepBoundaries) {
   // No fallback, budget 1.2 s on a task PLOI cannot solve in its slice: the relax step starts
   // once step 1's slice (B/6) is over, and the last step once B/2 is over or the rough plan exists.
-  LiftedTask task = load_task(std::string(FLAX_SHARED_DIR) + "/reference/domains/mazenamo.pddl",
-                              std::string(FLAX_SHARED_DIR) +
-                                  "/reference/mazenamo/10x10_expert/mazenamo_problem_0.pddl");
+  LiftedTask task = expert_task_0();
   MethodOptions options = options_for(Method::kFlax);
   options.fallback = false;
   options.time_limit = 1.2;

@@ -10,7 +10,7 @@
 namespace flax {
 namespace {
 
-const std::string kShared = FLAX_SHARED_DIR;
+const std::string kData = FLAX_TEST_DATA_DIR;  // tests/data: copies of ../shared files
 
 const char* const kDomain = R"(; a small typed domain with constants and costs
 (define (domain Shop)
@@ -108,8 +108,8 @@ TEST(Task, ActionCosts) {
 }
 
 TEST(Task, ElevatorsCostsComeFromStaticFunctions) {
-  LiftedTask task = load_task(kShared + "/ipc/elevators-opt08-strips/domain.pddl",
-                              kShared + "/ipc/elevators-opt08-strips/p01.pddl");
+  LiftedTask task = load_task(kData + "/ipc/elevators-opt08-strips/domain.pddl",
+                              kData + "/ipc/elevators-opt08-strips/p01.pddl");
   ASSERT_TRUE(task.uses_action_costs());
   const Domain& d = *task.domain;
   ActionId up = *d.find_action("move-up-slow");
@@ -151,9 +151,8 @@ TEST(Task, RestrictKeepsObjectsConstantsGoalObjectsAndTheirAtoms) {
 }
 
 TEST(Task, RestrictedTasksRoundTripThroughTheWriter) {
-  LiftedTask task =
-      load_task(kShared + "/reference/domains/mazenamo.pddl",
-                kShared + "/reference/mazenamo/10x10_expert/mazenamo_problem_15.pddl");
+  LiftedTask task = load_task(kData + "/reference/domains/mazenamo.pddl",
+                              kData + "/reference/mazenamo/10x10_expert/mazenamo_problem_15.pddl");
   std::vector<ObjectId> keep;
   for (ObjectId i = 0; i < task.num_objects(); i += 3) keep.push_back(i);
   LiftedTask restricted = task.restrict(keep);
@@ -199,8 +198,8 @@ TEST(Task, NormalizeSortsAndRebuildsTheIndex) {
 }
 
 TEST(Task, UntypedStripsPutsEverythingInObject) {
-  LiftedTask task = load_task(kShared + "/reference/domains/difficultlogistics.pddl",
-                              kShared +
+  LiftedTask task = load_task(kData + "/reference/domains/difficultlogistics.pddl",
+                              kData +
                                   "/reference/difficultlogistics/train/"
                                   "difficultlogistics_problem_0.pddl");
   EXPECT_FALSE(task.domain->typed());
@@ -211,8 +210,7 @@ TEST(Task, UntypedStripsPutsEverythingInObject) {
 }
 
 TEST(Task, EitherTypes) {
-  LiftedTask task =
-      load_task(kShared + "/ipc/storage/domain.pddl", kShared + "/ipc/storage/p01.pddl");
+  LiftedTask task = load_task(kData + "/ipc/storage/domain.pddl", kData + "/ipc/storage/p01.pddl");
   const Domain& d = *task.domain;
   const Predicate& in = d.predicates[*d.find_predicate("in")];
   EXPECT_EQ(in.parameter_types[0], (TypeSpec{*d.find_type("storearea"), *d.find_type("crate")}));

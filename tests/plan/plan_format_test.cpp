@@ -1,6 +1,7 @@
 // The IPC plan format: reading, writing, errors with exact positions, moving plans between tasks.
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 
 #include "flax/errors.hpp"
@@ -11,11 +12,11 @@
 namespace flax {
 namespace {
 
-const std::string kShared = FLAX_SHARED_DIR;
+const std::string kData = FLAX_TEST_DATA_DIR;  // tests/data: copies of ../shared files
 
 LiftedTask small_maze() {
   static const std::shared_ptr<const Domain> domain =
-      load_domain(kShared + "/reference/domains/mazenamo.pddl");
+      load_domain(kData + "/reference/domains/mazenamo.pddl");
   return parse_problem(
       testing::maze_problem({"#####", "#R..#", "#HL.#", "#.L.#", "#####"}, "(rAt r p18)"), "<maze>",
       domain);
@@ -57,9 +58,17 @@ TEST(PlanFormat, WritesOneStepPerLineAndTheUnitCost) {
 }
 
 struct MalformedPlan {
+  const char* name;  // the test's parameter name: PlanErrors.NameFileLineAndColumn/<name>
   const char* text;
   const char* message;
 };
+
+// gtest prints a test's parameter when it fails or is listed; the name says which case it is.
+void PrintTo(const MalformedPlan& plan, std::ostream* os) { *os << plan.name; }
+
+std::string case_name(const ::testing::TestParamInfo<MalformedPlan>& info) {
+  return info.param.name;
+}
 
 class PlanErrors : public ::testing::TestWithParam<MalformedPlan> {};
 
@@ -78,54 +87,56 @@ TEST_P(PlanErrors, NameFileLineAndColumn) {
 INSTANTIATE_TEST_SUITE_P(
     Table, PlanErrors,
     ::testing::Values(
-        MalformedPlan{"(TurnLeftWhenDown r)\n(Fly r p7)\n",
+        MalformedPlan{"unknown_action", "(TurnLeftWhenDown r)\n(Fly r p7)\n",
                       "plan.txt:2:2: unknown action 'Fly', expected an action of domain "
                       "'mazenamo'"},
-        MalformedPlan{"; comment\n\n(TurnLeftWhenDown q)",
+        MalformedPlan{"unknown_object_after_a_comment", "; comment\n\n(TurnLeftWhenDown q)",
                       "plan.txt:3:19: unknown object 'q', expected an object of problem "
                       "'hand_made'"},
-        MalformedPlan{"(MoveForwardWhenDown r p6 p99)",
+        MalformedPlan{"unknown_cell", "(MoveForwardWhenDown r p6 p99)",
                       "plan.txt:1:27: unknown object 'p99', expected an object of problem "
                       "'hand_made'"},
-        MalformedPlan{"  (TurnLeftWhenDown r r)",
+        MalformedPlan{"too_many_arguments", "  (TurnLeftWhenDown r r)",
                       "plan.txt:1:3: wrong number of arguments: action 'turnleftwhendown' "
                       "takes 1, got 2"},
-        MalformedPlan{"(MoveForwardWhenDown r p6)",
+        MalformedPlan{"too_few_arguments", "(MoveForwardWhenDown r p6)",
                       "plan.txt:1:1: wrong number of arguments: action 'moveforwardwhendown' "
                       "takes 3, got 2"},
-        MalformedPlan{"(TurnLeftWhenDown r\n)",
+        MalformedPlan{"step_across_two_lines", "(TurnLeftWhenDown r\n)",
                       "plan.txt:1:1: unbalanced parentheses: '(' is not closed, expected ')' "
                       "before the end of the line (a step takes exactly one line)"},
-        MalformedPlan{"(TurnLeftWhenDown r ; ) in a comment does not count",
+        MalformedPlan{"close_inside_a_comment",
+                      "(TurnLeftWhenDown r ; ) in a comment does not count",
                       "plan.txt:1:1: unbalanced parentheses: '(' is not closed, expected ')' "
                       "before the end of the line (a step takes exactly one line)"},
-        MalformedPlan{")",
+        MalformedPlan{"close_without_open", ")",
                       "plan.txt:1:1: unbalanced parentheses: ')' without a matching '(', "
                       "expected '(' to start a step"},
-        MalformedPlan{"(TurnLeftWhenDown r))",
+        MalformedPlan{"extra_close", "(TurnLeftWhenDown r))",
                       "plan.txt:1:21: unbalanced parentheses: ')' without a matching '(', "
                       "expected the end of the line or a ';' comment"},
-        MalformedPlan{"(TurnLeftWhenDown (r))",
+        MalformedPlan{"nested_parenthesis", "(TurnLeftWhenDown (r))",
                       "plan.txt:1:19: unexpected '(' inside a step, expected an object name or "
                       "')'"},
-        MalformedPlan{"()",
+        MalformedPlan{"empty_step", "()",
                       "plan.txt:1:1: empty step '()', expected an action name and its "
                       "arguments"},
-        MalformedPlan{"\n  TurnLeftWhenDown r",
+        MalformedPlan{"step_without_parentheses", "\n  TurnLeftWhenDown r",
                       "plan.txt:2:3: unexpected 'TurnLeftWhenDown', expected '(' to start a "
                       "step or ';' to start a comment"},
-        MalformedPlan{"0: (TurnLeftWhenDown r) [1]",
+        MalformedPlan{"numbered_step", "0: (TurnLeftWhenDown r) [1]",
                       "plan.txt:1:1: unexpected '0:', expected '(' to start a step or ';' to "
                       "start a comment"},
-        MalformedPlan{"(TurnLeftWhenDown r) (TurnLeftWhenRight r)",
+        MalformedPlan{"two_steps_on_a_line", "(TurnLeftWhenDown r) (TurnLeftWhenRight r)",
                       "plan.txt:1:22: unexpected '(' after the step, expected one step per line "
                       "(a ';' comment may follow)"},
-        MalformedPlan{"(TurnLeftWhenDown r) x",
+        MalformedPlan{"text_after_the_step", "(TurnLeftWhenDown r) x",
                       "plan.txt:1:22: unexpected 'x' after the step, expected one step per line "
                       "(a ';' comment may follow)"},
-        MalformedPlan{"\x01\x02\x7f",
+        MalformedPlan{"control_characters", "\x01\x02\x7f",
                       "plan.txt:1:1: unexpected '\\x01\\x02\\x7f', expected '(' to start a step "
-                      "or ';' to start a comment"}));
+                      "or ';' to start a comment"}),
+    case_name);
 
 TEST(PlanFormat, LoadPlanReportsAMissingFile) {
   const LiftedTask task = small_maze();

@@ -14,11 +14,11 @@
 namespace flax {
 namespace {
 
-const std::string kShared = FLAX_SHARED_DIR;
+const std::string kData = FLAX_TEST_DATA_DIR;  // tests/data: copies of ../shared files
 
 std::shared_ptr<const Domain> mazenamo_domain() {
   static const std::shared_ptr<const Domain> domain =
-      load_domain(kShared + "/reference/domains/mazenamo.pddl");
+      load_domain(kData + "/reference/domains/mazenamo.pddl");
   return domain;
 }
 
@@ -297,7 +297,7 @@ TEST(Validator, AddWinsOverDeleteAndNegatedGoalsCount) {
 }
 
 std::string optimal_cost(const std::string& problem) {
-  std::ifstream table(kShared + "/ipc/optimal_costs.tsv");
+  std::ifstream table(kData + "/ipc/optimal_costs.tsv");
   std::string line;
   while (std::getline(table, line)) {
     std::istringstream fields(line);
@@ -327,7 +327,7 @@ constexpr const char* kElevatorsP01Plan = R"(
 )";
 
 TEST(Validator, ActionCostsOnElevators) {
-  const std::string dir = kShared + "/ipc/elevators-opt08-strips/";
+  const std::string dir = kData + "/ipc/elevators-opt08-strips/";
   const LiftedTask task = load_task(dir + "domain.pddl", dir + "p01.pddl");
   ASSERT_TRUE(task.uses_action_costs());
   const Plan plan = parse_plan(kElevatorsP01Plan, "<p01 plan>", task);
@@ -347,7 +347,7 @@ TEST(Validator, ActionCostsOnElevators) {
 }
 
 TEST(Validator, FastLiftPrefixCostsTravelFast) {
-  const std::string dir = kShared + "/ipc/elevators-opt08-strips/";
+  const std::string dir = kData + "/ipc/elevators-opt08-strips/";
   const LiftedTask task = load_task(dir + "domain.pddl", dir + "p01.pddl");
   const ValidationResult result =
       check(task, "(move-up-fast fast0 n0 n4)\n(move-down-fast fast0 n4 n2)\n");

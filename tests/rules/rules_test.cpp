@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -18,9 +19,9 @@
 namespace flax {
 namespace {
 
-const std::string kShared = FLAX_SHARED_DIR;
+const std::string kData = FLAX_TEST_DATA_DIR;  // tests/data: copies of ../shared files
 const std::string kRules = std::string(FLAX_SOURCE_DIR) + "/data/rules/";
-const std::string kDomains = kShared + "/reference/domains/";
+const std::string kDomains = kData + "/reference/domains/";
 
 using Names = std::set<std::string>;
 
@@ -85,7 +86,7 @@ TEST(RuleFiles, ShippedFilesAreTheReferenceFilesUnchanged) {
         "sokomindplus_relaxation_rules_1.json"}) {
     const std::string shipped = slurp(kRules + name);
     EXPECT_FALSE(shipped.empty()) << name;
-    EXPECT_EQ(shipped, slurp(kShared + "/reference/rules/" + name)) << name;
+    EXPECT_EQ(shipped, slurp(kData + "/reference/rules/" + name)) << name;
   }
 }
 
@@ -242,7 +243,7 @@ TEST(MazeNamoComplement, ObstacleBringsItsCellAndCellBringsItsObstaclesInOnePass
 LiftedTask logistics_problem_10() {
   return load_task(
       kDomains + "difficultlogistics.pddl",
-      kShared + "/reference/difficultlogistics/train/difficultlogistics_problem_10.pddl");
+      kData + "/reference/difficultlogistics/train/difficultlogistics_problem_10.pddl");
 }
 
 TEST(LogisticsComplement, SinglePairMarkersFirstThenRelationsAgainstTheSetGiven) {
@@ -307,7 +308,7 @@ TEST(LogisticsRelaxation, RulesApplyInOrderEachOnTheTaskTheLastLeft) {
 TEST(SokomindRelaxation, EveryBoxButTheGoalBoxVanishes) {
   const LiftedTask task =
       load_task(kDomains + "sokomindplus.pddl",
-                kShared + "/reference/sokomindplus/train/sokomindplus_problem_0.pddl");
+                kData + "/reference/sokomindplus/train/sokomindplus_problem_0.pddl");
   std::vector<ObjectId> removed;
   const LiftedTask relaxed =
       RelaxationRules::load(kRules + "sokomindplus_relaxation_rules_1.json", *task.domain)
@@ -324,9 +325,15 @@ TEST(SokomindRelaxation, EveryBoxButTheGoalBoxVanishes) {
 }
 
 struct BadRule {
+  const char* name;  // the test's parameter name, e.g. RelaxationRuleErrors.../<name>
   const char* json;
   const char* message;  // after "bad.json"
 };
+
+// gtest prints a test's parameter when it fails or is listed; the name says which case it is.
+void PrintTo(const BadRule& rule, std::ostream* os) { *os << rule.name; }
+
+std::string case_name(const ::testing::TestParamInfo<BadRule>& info) { return info.param.name; }
 
 class RelaxationRuleErrors : public ::testing::TestWithParam<BadRule> {};
 
@@ -344,46 +351,56 @@ INSTANTIATE_TEST_SUITE_P(
     Table, RelaxationRuleErrors,
     ::testing::Values(
         BadRule{
+            "json_ends_early",
             "{\"rule0\": {\"precond\": {\"islight\": [0]},\n  \"delete_objects\": [0]",
             ":2:24: malformed JSON: syntax error while parsing object - unexpected end of input; "
             "expected '}'"},
-        BadRule{"{\"rule0\": {\"precond\": {\"islight\": [0]} ] }",
+        BadRule{"json_stray_bracket", "{\"rule0\": {\"precond\": {\"islight\": [0]} ] }",
                 ":1:40: malformed JSON: syntax error while parsing object - unexpected ']'; "
                 "expected '}'"},
-        BadRule{"[1, 2]", ": expected a JSON object of rules, got array"},
-        BadRule{R"({"r": {"precond": {"isround": [0]}}})",
+        BadRule{"not_an_object", "[1, 2]", ": expected a JSON object of rules, got array"},
+        BadRule{"unknown_predicate", R"({"r": {"precond": {"isround": [0]}}})",
                 ": rule r: precond names predicate 'isround', which domain 'mazenamo' does not "
                 "declare"},
-        BadRule{R"({"r": {"precond": {"islight": [1]}}})",
+        BadRule{"position_out_of_range", R"({"r": {"precond": {"islight": [1]}}})",
                 ": rule r: precond islight: argument position 1 is out of range: islight has 1 "
                 "argument (positions are 0-based)"},
-        BadRule{R"({"r": {"precond": {"islight": [-1]}}})",
+        BadRule{"negative_position", R"({"r": {"precond": {"islight": [-1]}}})",
                 ": rule r: precond islight: expected non-negative integers, got -1"},
-        BadRule{R"({"r": {"precond": {"islight": ["0"]}}})",
+        BadRule{"position_as_string", R"({"r": {"precond": {"islight": ["0"]}}})",
                 ": rule r: precond islight: expected non-negative integers, got \"0\""},
-        BadRule{R"({"r": {"precond": {"islight": [0]}, "pre_compute": {"oat": [0, 2]}}})",
+        BadRule{"pre_compute_out_of_range",
+                R"({"r": {"precond": {"islight": [0]}, "pre_compute": {"oat": [0, 2]}}})",
                 ": rule r: pre_compute oat: argument position 2 is out of range: oat has 2 "
                 "arguments (positions are 0-based)"},
-        BadRule{R"({"r": {"precond": {"islight": [0]}, "pre_compute": {"oat": [0]}}})",
+        BadRule{"pre_compute_one_position",
+                R"({"r": {"precond": {"islight": [0]}, "pre_compute": {"oat": [0]}}})",
                 ": rule r: pre_compute oat: expected two different positions [from, to]"},
-        BadRule{R"({"r": {"precond": {"islight": [0]}, "add_effects": {"posempty": [1]}}})",
+        BadRule{"add_effect_unbound_variable",
+                R"({"r": {"precond": {"islight": [0]}, "add_effects": {"posempty": [1]}}})",
                 ": rule r: add_effects posempty: variable 1 is bound neither by precond nor by "
                 "pre_compute"},
-        BadRule{R"({"r": {"precond": {"islight": [0]}, "delete_effects": {"oat": [0]}}})",
+        BadRule{"delete_effect_wrong_arity",
+                R"({"r": {"precond": {"islight": [0]}, "delete_effects": {"oat": [0]}}})",
                 ": rule r: delete_effects oat: oat has 2 arguments, the rule gives 1"},
-        BadRule{R"({"r": {"precond": {"islight": [0]}, "delete_objects": [3]}})",
+        BadRule{"deleted_object_unbound",
+                R"({"r": {"precond": {"islight": [0]}, "delete_objects": [3]}})",
                 ": rule r: delete_objects: variable 3 is bound neither by precond nor by "
                 "pre_compute"},
-        BadRule{R"({"r": {"precond": {"islight": [0]}, "add_objects": [0]}})",
+        BadRule{"add_objects_not_empty",
+                R"({"r": {"precond": {"islight": [0]}, "add_objects": [0]}})",
                 ": rule r: add_objects must be empty: the reference gives it no meaning "
                 "(RULES.md)"},
-        BadRule{R"({"r": {"precond": {"islight": [0]}, "delete_object": [0]}})",
+        BadRule{"unknown_key", R"({"r": {"precond": {"islight": [0]}, "delete_object": [0]}})",
                 ": rule r: unknown key 'delete_object', expected pre_compute, precond, "
                 "delete_objects, add_objects, delete_effects or add_effects"},
-        BadRule{R"({"r": {"delete_objects": [0]}})", ": rule r: missing 'precond'"},
-        BadRule{R"({"r": {"precond": {"islight": [0], "isheavy": [0]}}})",
+        BadRule{"missing_precond", R"({"r": {"delete_objects": [0]}})",
+                ": rule r: missing 'precond'"},
+        BadRule{"two_preconditions", R"({"r": {"precond": {"islight": [0], "isheavy": [0]}}})",
                 ": rule r: precond must name exactly one predicate, got 2"},
-        BadRule{R"({"r": [1]})", ": rule r: the rule: expected an object, got array"}));
+        BadRule{"rule_not_an_object", R"({"r": [1]})",
+                ": rule r: the rule: expected an object, got array"}),
+    case_name);
 
 class ComplementaryRuleErrors : public ::testing::TestWithParam<BadRule> {};
 
@@ -401,24 +418,25 @@ INSTANTIATE_TEST_SUITE_P(
     Table, ComplementaryRuleErrors,
     ::testing::Values(
         BadRule{
-            R"({"oat": {"cond": [[0], [1]], "cmpl": [[1], [0]])",
+            "json_ends_early", R"({"oat": {"cond": [[0], [1]], "cmpl": [[1], [0]])",
             ":1:48: malformed JSON: syntax error while parsing object - unexpected end of input; "
             "expected '}'"},
-        BadRule{R"({"loc-empty": {"cond": [[0]], "cmpl": [[0]]}})",
+        BadRule{"unknown_predicate", R"({"loc-empty": {"cond": [[0]], "cmpl": [[0]]}})",
                 ": rule loc-empty: the rule names predicate 'loc-empty', which domain "
                 "'mazenamo' does not declare"},
-        BadRule{R"({"oat": {"cond": [[0], [2]], "cmpl": [[1], [0]]}})",
+        BadRule{"position_out_of_range", R"({"oat": {"cond": [[0], [2]], "cmpl": [[1], [0]]}})",
                 ": rule oat: cond: argument position 2 is out of range: oat has 2 arguments "
                 "(positions are 0-based)"},
-        BadRule{R"({"oat": {"cond": [[0], [1]], "cmpl": [[1]]}})",
+        BadRule{"unpaired_lists", R"({"oat": {"cond": [[0], [1]], "cmpl": [[1]]}})",
                 ": rule oat: cond and cmpl must pair up, got 2 and 1 lists"},
-        BadRule{R"({"oat": {"cond": [[0], [1]]}})", ": rule oat: missing 'cmpl'"},
-        BadRule{R"({"oat": {"cond": [], "cmpl": []}})",
+        BadRule{"missing_cmpl", R"({"oat": {"cond": [[0], [1]]}})", ": rule oat: missing 'cmpl'"},
+        BadRule{"empty_cond", R"({"oat": {"cond": [], "cmpl": []}})",
                 ": rule oat: cond: expected a non-empty list of position lists, got []"},
-        BadRule{R"({"oat": {"cond": [[]], "cmpl": [[0]]}})",
+        BadRule{"empty_position_list", R"({"oat": {"cond": [[]], "cmpl": [[0]]}})",
                 ": rule oat: cond: a position list is empty"},
-        BadRule{R"({"oat": {"cond": [[0]], "cmpl": [[0]], "extra": 1}})",
-                ": rule oat: unknown key 'extra', expected cond and cmpl"}));
+        BadRule{"unknown_key", R"({"oat": {"cond": [[0]], "cmpl": [[0]], "extra": 1}})",
+                ": rule oat: unknown key 'extra', expected cond and cmpl"}),
+    case_name);
 
 }  // namespace
 }  // namespace flax
