@@ -13,7 +13,8 @@
 
 namespace {
 
-const std::string kShared = FLAX_SHARED_DIR;
+// The reference files, as copied into tests/data (a clone alone has them).
+const std::string kReference = FLAX_TEST_DATA_DIR "/reference";
 
 // A MazeNamo problem in the reference files' layout: cells p{row*n+col}, walls on the border and
 // on 20% of the inner cells (obstacles that are not movable), heavy boxes on 10%, light boxes on
@@ -71,7 +72,7 @@ std::string synthetic_mazenamo(int n, uint32_t seed) {
 }
 
 std::shared_ptr<const flax::Domain> mazenamo_domain() {
-  static auto domain = flax::load_domain(kShared + "/reference/domains/mazenamo.pddl");
+  static auto domain = flax::load_domain(kReference + "/domains/mazenamo.pddl");
   return domain;
 }
 
@@ -88,13 +89,13 @@ void run(benchmark::State& state, const flax::LiftedTask& task) {
 }
 
 void BM_Ground10x10Expert0(benchmark::State& state) {
-  const std::string path = kShared + "/reference/mazenamo/10x10_expert/mazenamo_problem_0.pddl";
+  const std::string path = kReference + "/mazenamo/10x10_expert/mazenamo_problem_0.pddl";
   run(state, flax::parse_problem(flax::read_file(path), path, mazenamo_domain()));
 }
 BENCHMARK(BM_Ground10x10Expert0)->Unit(benchmark::kMillisecond);
 
 void BM_Ground10x10Hard8(benchmark::State& state) {
-  const std::string path = kShared + "/reference/mazenamo/10x10_hard/mazenamo_problem_8.pddl";
+  const std::string path = kReference + "/mazenamo/10x10_hard/mazenamo_problem_8.pddl";
   run(state, flax::parse_problem(flax::read_file(path), path, mazenamo_domain()));
 }
 BENCHMARK(BM_Ground10x10Hard8)->Unit(benchmark::kMillisecond);

@@ -27,7 +27,7 @@ struct Fixture {
 
 const Fixture& fixture() {
   static const Fixture fixture = [] {
-    const std::string root = std::string(FLAX_SHARED_DIR) + "/reference/";
+    const std::string root = FLAX_TEST_DATA_DIR "/reference/";  // tests/data's copy
     flax::LiftedTask lifted = flax::load_task(
         root + "domains/mazenamo.pddl", root + "mazenamo/10x10_expert/mazenamo_problem_0.pddl");
     Fixture f;

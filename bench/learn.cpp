@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -54,8 +55,16 @@ void BM_ScoreTask15x15(benchmark::State& state) {
 BENCHMARK(BM_ScoreTask15x15)->Unit(benchmark::kMicrosecond);
 
 // Labels do not change the arithmetic; goal objects plus a fixed sample stand in for them.
+// The 200 training tasks are not copied into tests/data: without ../shared this one is skipped.
 void BM_TrainEpoch200Reference10x10(benchmark::State& state) {
   const std::string root = FLAX_SHARED_DIR "/reference";
+  if (!std::filesystem::is_directory(root + "/mazenamo/10x10_train")) {
+    const std::string why = "../shared not found: " +
+                            std::filesystem::path(root).parent_path().lexically_normal().string() +
+                            " does not exist; this benchmark needs its 200 training tasks";
+    state.SkipWithError(why.c_str());
+    return;
+  }
   const auto files = flax::problem_files({root + "/mazenamo/10x10_train"});
   const auto domain = flax::load_domain(root + "/domains/mazenamo.pddl");
   std::vector<flax::LabeledTask> examples;

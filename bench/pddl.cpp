@@ -1,4 +1,4 @@
-// Parsing speed of the PDDL front-end on MazeNamo: the largest problem in shared/ and synthetic
+// Parsing speed of the PDDL front-end on MazeNamo: the largest reference problem and synthetic
 // n x n grids written the way the reference generator writes them (cells p{row*n+col}, obstacles
 // o{cell}, adjacency upTo/downTo/leftTo/rightTo). Run with --benchmark_repetitions=N
 // --benchmark_report_aggregates_only=true for medians.
@@ -6,33 +6,21 @@
 
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <cstdint>
-#include <filesystem>
 #include <string>
 
 namespace {
 
-namespace fs = std::filesystem;
-
-const std::string kShared = FLAX_SHARED_DIR;
+// The reference files, as copied into tests/data (a clone alone has them).
+const std::string kReference = FLAX_TEST_DATA_DIR "/reference";
 
 std::string mazenamo_domain_text() {
-  return flax::read_file(kShared + "/reference/domains/mazenamo.pddl");
+  return flax::read_file(kReference + "/domains/mazenamo.pddl");
 }
 
-// The largest MazeNamo problem in shared/ by size.
-std::string largest_shared_problem() {
-  fs::path best;
-  uintmax_t best_size = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(kShared + "/reference/mazenamo")) {
-    if (!entry.is_regular_file() || entry.path().extension() != ".pddl") continue;
-    if (entry.file_size() > best_size || (entry.file_size() == best_size && entry.path() < best)) {
-      best_size = entry.file_size();
-      best = entry.path();
-    }
-  }
-  return flax::read_file(best.string());
+// The largest problem of the reference MazeNamo suites (13,089 bytes), copied into tests/data.
+std::string largest_reference_problem() {
+  return flax::read_file(kReference + "/mazenamo/10x10_expert/mazenamo_problem_15.pddl");
 }
 
 // "o12", "p7": built by appending; g++ 12 warns falsely (-Wrestrict) on "literal" + string.
@@ -122,10 +110,10 @@ void BM_ParseMazenamoDomain(benchmark::State& state) {
 }
 BENCHMARK(BM_ParseMazenamoDomain)->Unit(benchmark::kMicrosecond);
 
-void BM_ParseLargestSharedMazenamo(benchmark::State& state) {
-  parse(state, largest_shared_problem());
+void BM_ParseLargestReferenceMazenamo(benchmark::State& state) {
+  parse(state, largest_reference_problem());
 }
-BENCHMARK(BM_ParseLargestSharedMazenamo)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ParseLargestReferenceMazenamo)->Unit(benchmark::kMicrosecond);
 
 void BM_ParseSyntheticMazenamo(benchmark::State& state) {
   parse(state, synthetic_problem(static_cast<int>(state.range(0))));

@@ -20,9 +20,10 @@
 
 namespace {
 
-const std::string kMazeDomain = std::string(FLAX_SHARED_DIR) + "/reference/domains/mazenamo.pddl";
+// The reference files, as copied into tests/data (a clone alone has them).
+const std::string kMazeDomain = FLAX_TEST_DATA_DIR "/reference/domains/mazenamo.pddl";
 const std::string kExpert0 =
-    std::string(FLAX_SHARED_DIR) + "/reference/mazenamo/10x10_expert/mazenamo_problem_0.pddl";
+    FLAX_TEST_DATA_DIR "/reference/mazenamo/10x10_expert/mazenamo_problem_0.pddl";
 
 struct Grounded {
   flax::LiftedTask lifted;

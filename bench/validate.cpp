@@ -12,7 +12,7 @@
 
 namespace {
 
-const std::string kShared = FLAX_SHARED_DIR;
+const std::string kReference = FLAX_TEST_DATA_DIR "/reference";  // tests/data's copy
 
 // Rows 1-6 are open for the robot's walk; below them walls, heavy and light boxes and empty
 // cells alternate, so the state is as large as a real maze's.
@@ -72,7 +72,7 @@ struct Fixture {
 Fixture make_fixture(int size) {
   int end_cell = 0;
   std::string plan_text = walk(size, 60, end_cell);
-  const auto domain = flax::load_domain(kShared + "/reference/domains/mazenamo.pddl");
+  const auto domain = flax::load_domain(kReference + "/domains/mazenamo.pddl");
   Fixture fixture{
       flax::parse_problem(flax::testing::maze_problem(
                               maze_rows(size), "(rAt r " + flax::testing::maze_cell(end_cell) + ")",
