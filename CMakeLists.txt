@@ -37,6 +37,7 @@ find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # The library, one static library per room of src/ (DESIGN.md: arrows point down the table).
 # A room with no sources yet is an interface library, so the graph stays the same as rooms fill.
@@ -61,15 +62,28 @@ flax_room(search flax_ground Threads::Threads)
 flax_room(learn flax_pddl Eigen3::Eigen nlohmann_json::nlohmann_json)
 flax_room(rules flax_pddl nlohmann_json::nlohmann_json)
 flax_room(mazenamo flax_pddl flax_plan PkgConfig::CAIRO nlohmann_json::nlohmann_json)
-flax_room(methods flax_search flax_plan flax_learn flax_rules flax_mazenamo)
-flax_room(bench flax_methods)
+flax_room(methods flax_search flax_plan flax_learn flax_rules)
+flax_room(training flax_methods flax_learn flax_mazenamo)
+flax_room(bench flax_methods ZLIB::ZLIB)
 # Only the data locator needs the source tree's path; keeping it off every other file's command
 # line lets a compiler cache share objects between checkouts.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/methods/data_files.cpp PROPERTIES
                             COMPILE_DEFINITIONS FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The commit of the binary, for the record of every run (flax/run_record.hpp, build_commit()):
+# captured at configure time into a header only the record's writer includes.
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE FLAX_BUILD_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET
+                RESULT_VARIABLE flax_git_result)
+if(NOT flax_git_result EQUAL 0 OR FLAX_BUILD_COMMIT STREQUAL "")
+  set(FLAX_BUILD_COMMIT unknown)
+endif()
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/flax_build_commit.hpp
+     CONTENT "#define FLAX_BUILD_COMMIT \"${FLAX_BUILD_COMMIT}\"\n")
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/methods/run_record.cpp PROPERTIES
+                            INCLUDE_DIRECTORIES ${CMAKE_BINARY_DIR}/generated)
 add_library(flax_core INTERFACE)
-target_link_libraries(flax_core INTERFACE flax_bench flax_methods flax_mazenamo flax_rules
-                      flax_learn flax_search flax_ground flax_plan flax_pddl)
+target_link_libraries(flax_core INTERFACE flax_bench flax_training flax_methods flax_mazenamo
+                      flax_rules flax_learn flax_search flax_ground flax_plan flax_pddl)
 
 # The command: one file per subcommand.
 file(GLOB FLAX_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
@@ -107,6 +121,10 @@ foreach(dir ${FLAX_TEST_DIRS})
     endif()
   endif()
 endforeach()
+
+# The methods tests build their tasks from MazeNamo maps: a fixture of the tests, not a dependency
+# of the planner library (which does not link MazeNamo or cairo).
+target_link_libraries(test_methods PRIVATE flax_mazenamo)
 
 # Micro-benchmarks: one executable per file of bench/.
 if(FLAX_BENCHMARKS)

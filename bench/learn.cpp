@@ -13,7 +13,7 @@
 #include "flax/learn.hpp"
 #include "flax/mazenamo.hpp"
 #include "flax/pddl.hpp"
-#include "methods/labels.hpp"
+#include "flax/training.hpp"
 
 namespace {
 
@@ -56,7 +56,7 @@ BENCHMARK(BM_ScoreTask15x15)->Unit(benchmark::kMicrosecond);
 // Labels do not change the arithmetic; goal objects plus a fixed sample stand in for them.
 void BM_TrainEpoch200Reference10x10(benchmark::State& state) {
   const std::string root = FLAX_SHARED_DIR "/reference";
-  const auto files = flax::problem_files({root + "/mazenamo/10x10_train"});
+  const auto files = flax::training::problem_files({root + "/mazenamo/10x10_train"});
   const auto domain = flax::load_domain(root + "/domains/mazenamo.pddl");
   std::vector<flax::LabeledTask> examples;
   for (const std::string& file : files) {

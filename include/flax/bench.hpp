@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "flax/names.hpp"
+#include "flax/run_record.hpp"
 
 namespace flax::bench {
 
@@ -82,21 +83,14 @@ std::pair<int, int> parse_shard(std::string_view text);
 // ---------------------------------------------------------------------------------------------
 // Result rows and the JSON Lines file.
 
-struct StepRecord {
-  std::string step;         // "ploi", "relax", "complement", "full", "fallback"
-  int64_t objects = 0;
-  std::optional<double> threshold;
-  double seconds = 0;
-  std::optional<double> ground_seconds;  // recorded since the time breakdown; absent in old rows
-  std::string status;
-};
+// A row's steps are the record's (flax/run_record.hpp) without the `added` lists.
+using flax::StepRecord;
 
 struct Row {
   std::string suite, task, method;
   int seed = 0;
   double budget = 0;
-  std::string status;  // the stats vocabulary, or "crash", "timeout", "invalid-plan",
-                       // "bad-stats", "spawn-failed", "over-budget"
+  RunStatus status = RunStatus::kError;  // the planner's, or one only the harness gives
   bool solved = false;
   double time_s = 0;                    // child wall time, measured by the harness
   std::optional<double> planner_time_s; // total_seconds from the stats
@@ -110,7 +104,8 @@ struct Row {
   std::string error;           // why the run failed, "" when solved
   double harness_overhead_s = 0;  // harness time around the run minus the child's own time
   double cpu_s = 0;               // user + system time of the child
-  std::string model;
+  std::string model;   // the model file the planner used (from its stats), "" for none
+  std::string commit;  // the planner binary's commit (its stats, else RunnerConfig::commit)
   std::string key() const;
 };
 
@@ -126,10 +121,14 @@ struct ResultsFile {
 };
 
 // Reads a results file; a missing file is an empty result. Lines that are not rows are skipped
-// with a warning; a final line without newline is an interrupted write (truncated_tail).
+// with a warning; a final line without newline is an interrupted write (truncated_tail). A
+// gzip-compressed file (the shipped docs/results/*.jsonl.gz) is read the same way; a damaged
+// one throws FlaxError (kBadInput).
 ResultsFile read_results(const std::string& path);
+bool is_gzip_file(const std::string& path);
 
-// Appends rows, one write(2) each. Opening cuts a truncated tail so the next row starts a line.
+// Appends rows, one write(2) each. Opening cuts a truncated tail so the next row starts a line;
+// a gzip-compressed file cannot be appended to (FlaxError kUsage).
 class ResultsWriter {
  public:
   explicit ResultsWriter(const std::string& path);  // throws FlaxError when it cannot open
@@ -190,6 +189,9 @@ struct RunnerConfig {
   std::string scratch_dir;   // where the per-run files go; "" = $TMPDIR or /tmp
   PlanChecker checker;       // empty = default_plan_checker()
   std::string keep_plans_dir;  // when non-empty, valid plans are copied to DIR/suite/method/...
+  // The planner binary's commit, for rows whose child wrote no stats (a crash, a time-out);
+  // "" when unknown (a foreign --planner-command).
+  std::string commit;
 };
 
 // The command `flax plan` runs for a benchmark: the contract of the stats JSON.

@@ -166,6 +166,10 @@ struct TrainingOptions {
 ImportanceModel train_importance_model(const std::vector<LabeledTask>& examples,
                                        const TrainingOptions& options);
 
+// How many of `num_examples` tasks train_importance_model() holds out for validation:
+// round(fraction * n), and none when that would leave nothing to train on.
+int validation_set_size(int num_examples, double fraction);
+
 // Quality of scores against labels at one threshold.
 struct ImportanceQuality {
   double threshold = 0.0;

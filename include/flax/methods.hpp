@@ -11,8 +11,9 @@
 //               (complementary rules on step 2's set) for the rest
 //
 // Contract:
-// - A plan in MethodResult is valid on the full task: every candidate plan is translated to the
-//   full task and validated there; one that is not is never returned.
+// - A plan in MethodResult is valid on the full task: every attempt is one solve()
+//   (flax/solve.hpp), which translates its plan to the full task and validates it there once;
+//   a plan that fails is never returned, and one that is returned needs no second validation.
 // - All step boundaries are measured from the start of the call, as in the reference.
 // - With `fallback` (the default) a method that would give up while budget remains (the final task
 //   proves unsolvable, its plan is invalid on the full task, no rough plan exists) plans on the
@@ -31,7 +32,9 @@
 #include "flax/learn.hpp"
 #include "flax/plan.hpp"
 #include "flax/rules.hpp"
+#include "flax/run_record.hpp"
 #include "flax/search.hpp"
+#include "flax/solve.hpp"
 
 namespace flax {
 
@@ -40,7 +43,11 @@ enum class Method { kPure, kPloi, kPloiComp, kPloiRelax, kFlax };
 const char* to_string(Method method);
 // Throws FlaxError(kUsage) for an unknown name.
 Method parse_method(const std::string& name);
+// The one list of methods, from the baseline to the full pipeline (pure, ploi, ploi+comp,
+// ploi+relax, flax): the order of reports and --help. Names and text are derived from it.
+const std::vector<Method>& all_methods();
 std::vector<std::string> method_names();
+std::string method_list_text();  // "pure, ploi, ploi+comp, ploi+relax or flax"
 
 struct MethodOptions {
   Method method = Method::kFlax;
@@ -64,15 +71,10 @@ struct MethodOptions {
   const ComplementaryRules* complementary_rules = nullptr;
 };
 
-// Why an object entered the set of an attempt.
-struct AddedObject {
-  std::string name;
-  std::string reason;  // "goal", "score 0.93", "rough plan", "rule oat"
-};
-
-// One planning attempt (one ground-and-search), in the order they ran.
+// One planning attempt (one solve()), in the order they ran. AddedObject and StepKind are the
+// record's (flax/run_record.hpp); to_record() gives the entry of the stats file.
 struct StepReport {
-  std::string step;           // "ploi", "relax", "complement", "full", "fallback"
+  StepKind step = StepKind::kFull;
   int objects = 0;            // objects of the task searched
   std::optional<double> threshold;  // ploi attempts
   double started_at = 0.0;    // seconds since the start of the call
@@ -86,10 +88,12 @@ struct StepReport {
   SearchStats search;
 };
 
+StepRecord to_record(const StepReport& step);
+
 struct MethodResult {
   SearchStatus status = SearchStatus::kTimeLimit;
-  std::optional<Plan> plan;   // on the full task, validated
-  int64_t plan_cost = 0;
+  std::optional<Plan> plan;   // on the full task, validated there once (by solve()): trust it
+  int64_t plan_cost = 0;      // the validator's cost of `plan`
   double seconds = 0.0;
   int objects_total = 0;
   std::vector<StepReport> steps;
@@ -98,22 +102,6 @@ struct MethodResult {
 };
 
 MethodResult run_method(const LiftedTask& task, const MethodOptions& options);
-
-// Plans on `subtask` (a restriction or relaxation of `full`) under `deadline` and, when solved,
-// translates the plan to `full` and validates it there. The shared building block of every
-// method; exposed for tests and tools.
-struct AttemptResult {
-  SearchStatus status = SearchStatus::kTimeLimit;
-  std::optional<Plan> plan_on_subtask;
-  std::optional<Plan> plan_on_full;  // set only when valid on `full`
-  GroundingStats grounding;
-  SearchStats search;
-  double seconds = 0.0;
-  std::string detail;  // e.g. why grounding proved the subtask unsolvable
-};
-// `search` gives the engine and the memory and node limits; its deadline is replaced by `deadline`.
-AttemptResult plan_attempt(const LiftedTask& subtask, const LiftedTask* full,
-                           const SearchOptions& search, const Deadline& deadline);
 
 // Where Flax's shipped data lives: $FLAX_DATA_DIR, else the source tree's data/ (compiled in),
 // else <executable>/../share/flax/data. Returns the full path of `relative` if it exists there.

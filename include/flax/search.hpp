@@ -59,7 +59,9 @@ SearchResult run_search(const GroundTask& task, const SearchOptions& options);
 // Peak resident memory of this process (VmHWM), in KiB; 0 where /proc is unavailable.
 int64_t process_peak_memory_kb();
 
-// The list of engine names accepted by run_search().
+// The engine names run_search() accepts, in the order of the table above; the only list of them.
 std::vector<std::string> search_engines();
+// The same, as "lama-first, gbfs-ff, ..." for messages and --help.
+std::string engine_list_text();
 
 }  // namespace flax

@@ -5,16 +5,11 @@
 #include <unordered_map>
 
 #include "flax/bench.hpp"
+#include "flax/methods.hpp"
 
 namespace flax::bench {
 
 namespace {
-
-const std::vector<std::string>& canonical_methods() {
-  static const std::vector<std::string> order = {"pure", "ploi", "ploi+comp", "ploi+relax",
-                                                 "flax"};
-  return order;
-}
 
 Stat stat_of(const std::vector<double>& values) {
   Stat stat;
@@ -88,7 +83,7 @@ Report make_report(const std::vector<Row>& rows, TimeSource time_source) {
     method_set.insert(row->method);
     if (suite_set.insert(row->suite).second) suite_names.push_back(row->suite);
   }
-  for (const std::string& method : canonical_methods()) {
+  for (const std::string& method : method_names()) {
     if (method_set.erase(method) != 0) report.methods.push_back(method);
   }
   report.methods.insert(report.methods.end(), method_set.begin(), method_set.end());
@@ -99,7 +94,7 @@ Report make_report(const std::vector<Row>& rows, TimeSource time_source) {
   for (const Row* row : unique) {
     groups[row->suite][row->method][row->seed].push_back(row);
     overheads.push_back(row->harness_overhead_s);
-    if (row->status == "invalid-plan") {
+    if (row->status == RunStatus::kInvalidPlan) {
       report.invalid_plans.push_back(row->suite + "/" + row->task + " method " + row->method +
                                      " seed " + std::to_string(row->seed) + ": " + row->error);
     }
@@ -111,8 +106,8 @@ Report make_report(const std::vector<Row>& rows, TimeSource time_source) {
     ++time.runs;
     double in_steps = 0;
     for (const StepRecord& step : row->steps) {
-      time.step_seconds[step.step] += step.seconds;
-      ++time.step_count[step.step];
+      time.step_seconds[to_string(step.step)] += step.seconds;
+      ++time.step_count[to_string(step.step)];
       in_steps += step.seconds;
       if (step.ground_seconds) {
         time.ground_seconds += *step.ground_seconds;
@@ -125,7 +120,7 @@ Report make_report(const std::vector<Row>& rows, TimeSource time_source) {
       time.harness_seconds += std::max(0.0, row->time_s - *row->planner_time_s);
     }
     // A method stops at the first plan valid on the full task: the last step returned it.
-    if (row->solved && !row->steps.empty()) ++time.solved_by[row->steps.back().step];
+    if (row->solved && !row->steps.empty()) ++time.solved_by[to_string(row->steps.back().step)];
   }
 
   // method -> seed -> per-suite values, for the average row.
@@ -152,7 +147,7 @@ Report make_report(const std::vector<Row>& rows, TimeSource time_source) {
           }
           seconds += t;
           share += t / row->budget * 100;
-          ++cell.statuses[row->status];
+          ++cell.statuses[to_string(row->status)];
         }
         double n = static_cast<double>(seed_rows.size());
         sr.push_back(solved / n);

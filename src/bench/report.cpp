@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "flax/bench.hpp"
+#include "flax/methods.hpp"
 
 namespace flax::bench {
 
@@ -83,16 +84,14 @@ bool has_gain(const Report& report) { return report.average_gain.has_value(); }
 namespace {
 
 // Step kinds in pipeline order, then any others alphabetically.
-std::vector<std::string> step_kinds(const Report& report) {
-  static const std::vector<std::string> order = {"ploi",       "relax", "enhanced",
-                                                 "complement", "full",  "fallback"};
+std::vector<std::string> reported_step_kinds(const Report& report) {
   std::set<std::string> seen;
   for (const auto& [method, time] : report.time_breakdown) {
     for (const auto& [step, seconds] : time.step_seconds) seen.insert(step);
   }
   std::vector<std::string> kinds;
-  for (const std::string& kind : order) {
-    if (seen.erase(kind) != 0) kinds.push_back(kind);
+  for (StepKind kind : flax::step_kinds()) {
+    if (seen.erase(to_string(kind)) != 0) kinds.push_back(to_string(kind));
   }
   kinds.insert(kinds.end(), seen.begin(), seen.end());
   return kinds;
@@ -101,7 +100,7 @@ std::vector<std::string> step_kinds(const Report& report) {
 // Mean seconds per run in each step kind and outside them, and which step found the plans.
 std::string render_time_breakdown(const Report& report) {
   if (report.time_breakdown.empty()) return "";
-  const std::vector<std::string> kinds = step_kinds(report);
+  const std::vector<std::string> kinds = reported_step_kinds(report);
   bool ground = false;
   for (const auto& [method, time] : report.time_breakdown) ground = ground || time.ground_recorded;
   std::ostringstream out;
@@ -322,8 +321,7 @@ namespace {
 const char* method_color(const std::string& method, size_t index) {
   static const char* palette[] = {"#7f7f7f", "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728",
                                   "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
-  static const std::vector<std::string> fixed_methods = {"pure", "ploi", "ploi+comp",
-                                                         "ploi+relax", "flax"};
+  static const std::vector<std::string> fixed_methods = method_names();
   auto it = std::find(fixed_methods.begin(), fixed_methods.end(), method);
   if (it != fixed_methods.end()) return palette[it - fixed_methods.begin()];
   return palette[5 + index % 5];

@@ -1,6 +1,7 @@
 // Result rows as JSON Lines: one object per line, appended with one write(2) per row.
 #include <fcntl.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cerrno>
 #include <cstring>
@@ -34,15 +35,9 @@ std::string row_to_json(const Row& row) {
   j["plan_cost"] = row.plan_cost;
   j["objects_total"] = row.objects_total ? json(*row.objects_total) : json(nullptr);
   json steps = json::array();
-  for (const StepRecord& step : row.steps) {
-    json s;
-    s["step"] = step.step;
-    s["objects"] = step.objects;
-    s["threshold"] = step.threshold ? json(*step.threshold) : json(nullptr);
-    s["seconds"] = step.seconds;
-    if (step.ground_seconds) s["ground_seconds"] = *step.ground_seconds;
-    s["status"] = step.status;
-    steps.push_back(std::move(s));
+  for (StepRecord step : row.steps) {
+    step.added.reset();  // the stats file keeps them; a row stays one short line
+    steps.push_back(step);
   }
   j["steps"] = std::move(steps);
   j["peak_memory_kb"] = row.peak_memory_kb;
@@ -52,6 +47,7 @@ std::string row_to_json(const Row& row) {
   j["harness_overhead_s"] = row.harness_overhead_s;
   j["cpu_s"] = row.cpu_s;
   j["model"] = row.model;
+  j["commit"] = row.commit;
   // Invalid UTF-8 in an error text (a child's stderr) must not make a row unwritable.
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
@@ -99,7 +95,14 @@ Row row_from_json(std::string_view line, const std::string& where) {
   row.method = field<std::string>(j, "method", where);
   row.seed = field<int>(j, "seed", where);
   row.budget = field<double>(j, "budget", where);
-  row.status = field<std::string>(j, "status", where);
+  {
+    const std::string status = field<std::string>(j, "status", where);
+    auto parsed = parse_run_status(status);
+    if (!parsed) {
+      throw FlaxError(ExitCode::kBadInput, where + ": row status \"" + status + "\" is unknown");
+    }
+    row.status = *parsed;
+  }
   row.solved = field<bool>(j, "solved", where);
   row.time_s = field<double>(j, "time_s", where);
   if (auto it = j.find("planner_time_s"); it != j.end() && it->is_number()) {
@@ -111,20 +114,9 @@ Row row_from_json(std::string_view line, const std::string& where) {
     row.objects_total = it->get<int64_t>();
   }
   if (auto it = j.find("steps"); it != j.end() && it->is_array()) {
-    for (const json& s : *it) {
-      if (!s.is_object()) continue;
-      StepRecord step;
-      step.step = optional_field<std::string>(s, "step", "");
-      step.objects = optional_field<int64_t>(s, "objects", 0);
-      if (auto t = s.find("threshold"); t != s.end() && t->is_number()) {
-        step.threshold = t->get<double>();
-      }
-      step.seconds = optional_field<double>(s, "seconds", 0);
-      if (auto g = s.find("ground_seconds"); g != s.end() && g->is_number()) {
-        step.ground_seconds = g->get<double>();
-      }
-      step.status = optional_field<std::string>(s, "status", "");
-      row.steps.push_back(std::move(step));
+    for (size_t i = 0; i < it->size(); ++i) {
+      row.steps.push_back(step_record_from_json((*it)[i], where + ": steps[" +
+                                                              std::to_string(i) + "]"));
     }
   }
   row.peak_memory_kb = optional_field<int64_t>(j, "peak_memory_kb", 0);
@@ -134,17 +126,53 @@ Row row_from_json(std::string_view line, const std::string& where) {
   row.harness_overhead_s = optional_field<double>(j, "harness_overhead_s", 0);
   row.cpu_s = optional_field<double>(j, "cpu_s", 0);
   row.model = optional_field<std::string>(j, "model", "");
+  row.commit = optional_field<std::string>(j, "commit", "");
   if (row.budget <= 0) throw FlaxError(ExitCode::kBadInput, where + ": row budget must be > 0");
   return row;
 }
 
+bool is_gzip_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[2] = {0, 0};
+  return in.read(magic, 2) && static_cast<unsigned char>(magic[0]) == 0x1f &&
+         static_cast<unsigned char>(magic[1]) == 0x8b;
+}
+
+namespace {
+
+std::string read_gzip(const std::string& path) {
+  gzFile file = gzopen(path.c_str(), "rb");
+  if (file == nullptr) {
+    throw FlaxError(ExitCode::kBadInput, path + ": cannot open: " + std::strerror(errno));
+  }
+  std::string text;
+  char chunk[1 << 16];
+  int n = 0;
+  while ((n = gzread(file, chunk, sizeof chunk)) > 0) text.append(chunk, static_cast<size_t>(n));
+  int code = Z_OK;
+  const char* message = gzerror(file, &code);
+  std::string why = n < 0 || code != Z_OK ? std::string(message) : "";
+  gzclose(file);
+  // A truncated or corrupt archive: what came before may be fine, but the file as a whole is
+  // not what the benchmark wrote, so say so rather than report on part of it.
+  if (!why.empty()) throw FlaxError(ExitCode::kBadInput, path + ": damaged gzip file: " + why);
+  return text;
+}
+
+}  // namespace
+
 ResultsFile read_results(const std::string& path) {
   ResultsFile result;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return result;
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  std::string text;
+  if (is_gzip_file(path)) {
+    text = read_gzip(path);
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return result;
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
+  }
   size_t start = 0;
   int line_number = 0;
   while (start < text.size()) {
@@ -171,6 +199,10 @@ ResultsFile read_results(const std::string& path) {
 }
 
 ResultsWriter::ResultsWriter(const std::string& path) : path_(path) {
+  if (is_gzip_file(path)) {
+    throw FlaxError(ExitCode::kUsage, "flax bench: " + path + " is gzip-compressed and cannot be "
+                                      "appended to; gunzip it first, or write to a new file");
+  }
   ResultsFile existing = read_results(path);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) {

@@ -31,19 +31,12 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// The planner's deadline may overshoot by a few milliseconds (DESIGN.md); more than this and
+// The planner's deadline is polled, so it may overshoot by a few milliseconds; more than this and
 // a plan does not count as found within the budget.
 constexpr double kBudgetTolerance = 0.05;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-const std::set<std::string>& stats_statuses() {
-  static const std::set<std::string> statuses = {"solved",       "unsolvable", "exhausted",
-                                                 "time-limit",   "memory-limit", "node-limit",
-                                                 "error"};
-  return statuses;
 }
 
 std::string format_number(double value) {
@@ -122,77 +115,46 @@ std::string scratch_root(const RunnerConfig& config) {
 
 std::atomic<uint64_t> run_counter{0};
 
-// Fills the row from the stats file; returns "" or why the file is not usable.
+// Fills the row from the stats file (the run's record, flax/run_record.hpp); returns "" or why
+// the file is not usable.
 std::string read_stats(const std::string& stats_path, Row* row, bool* plan_valid) {
   std::error_code ec;
   if (!fs::exists(stats_path, ec)) return "no stats file written";
   std::ifstream in(stats_path, std::ios::binary);
   std::stringstream buffer;
   buffer << in.rdbuf();
-  json stats;
+  RunRecord stats;
   try {
-    stats = json::parse(buffer.str());
+    stats = run_record_from_json(json::parse(buffer.str()));
   } catch (const json::parse_error& e) {
     return std::string("stats file is not JSON: ") + e.what();
+  } catch (const FlaxError& e) {
+    return std::string("stats file: ") + e.what();
   }
-  if (!stats.is_object()) return "stats file is not a JSON object";
-  auto status = stats.find("status");
-  if (status == stats.end() || !status->is_string()) return "stats file has no \"status\" string";
-  if (stats_statuses().count(status->get<std::string>()) == 0) {
-    return "stats file has an unknown status \"" + status->get<std::string>() + "\"";
-  }
-  row->status = status->get<std::string>();
-  auto number = [&](const char* name) -> std::optional<double> {
-    auto it = stats.find(name);
-    if (it == stats.end() || !it->is_number()) return std::nullopt;
-    return it->get<double>();
-  };
-  row->planner_time_s = number("total_seconds");
-  if (auto objects = number("objects_total")) row->objects_total = static_cast<int64_t>(*objects);
-  if (auto length = number("plan_length")) row->plan_length = static_cast<int64_t>(*length);
-  if (auto cost = number("plan_cost")) row->plan_cost = static_cast<int64_t>(*cost);
-  if (row->peak_memory_kb == 0) {
-    if (auto peak = number("peak_memory_kb")) row->peak_memory_kb = static_cast<int64_t>(*peak);
-  }
-  auto valid = stats.find("plan_valid");
-  *plan_valid = valid != stats.end() && valid->is_boolean() && valid->get<bool>();
-  if (auto steps = stats.find("steps"); steps != stats.end() && steps->is_array()) {
-    for (const json& entry : *steps) {
-      if (!entry.is_object()) continue;
-      StepRecord step;
-      if (auto it = entry.find("step"); it != entry.end() && it->is_string()) step.step = *it;
-      if (auto it = entry.find("objects"); it != entry.end() && it->is_number()) {
-        step.objects = it->get<int64_t>();
-      }
-      if (auto it = entry.find("threshold"); it != entry.end() && it->is_number()) {
-        step.threshold = it->get<double>();
-      }
-      if (auto it = entry.find("seconds"); it != entry.end() && it->is_number()) {
-        step.seconds = it->get<double>();
-      }
-      if (auto it = entry.find("ground_seconds"); it != entry.end() && it->is_number()) {
-        step.ground_seconds = it->get<double>();
-      }
-      if (auto it = entry.find("status"); it != entry.end() && it->is_string()) {
-        step.status = *it;
-      }
-      row->steps.push_back(std::move(step));
-    }
-  }
-  if (auto error = stats.find("error"); error != stats.end() && error->is_string()) {
-    row->error = *error;
-  }
+  row->status = stats.status;
+  row->planner_time_s = stats.total_seconds;
+  row->objects_total = stats.objects_total;
+  row->plan_length = stats.plan_length;
+  row->plan_cost = stats.plan_cost;
+  if (row->peak_memory_kb == 0) row->peak_memory_kb = stats.peak_memory_kb;
+  *plan_valid = stats.plan_valid;
+  row->steps = std::move(stats.steps);
+  row->error = stats.detail;
+  // The model the planner actually loaded (the shipped one when the run named none; none for
+  // pure), not the one the run asked for.
+  row->model = stats.model.value_or("");
+  if (!stats.commit.empty()) row->commit = stats.commit;
   return "";
 }
 
 // Statuses a planner's exit code implies, for a child that exited without stats.
-std::string status_from_exit_code(int code) {
+RunStatus status_from_exit_code(int code) {
   switch (code) {
-    case static_cast<int>(ExitCode::kUnsolvable): return "unsolvable";
-    case static_cast<int>(ExitCode::kSearchExhausted): return "exhausted";
-    case static_cast<int>(ExitCode::kOutOfMemory): return "memory-limit";
-    case static_cast<int>(ExitCode::kOutOfTime): return "time-limit";
-    default: return "bad-stats";
+    case static_cast<int>(ExitCode::kUnsolvable): return RunStatus::kUnsolvable;
+    case static_cast<int>(ExitCode::kSearchExhausted): return RunStatus::kExhausted;
+    case static_cast<int>(ExitCode::kOutOfMemory): return RunStatus::kMemoryLimit;
+    case static_cast<int>(ExitCode::kOutOfTime): return RunStatus::kTimeLimit;
+    default: return RunStatus::kBadStats;
   }
 }
 
@@ -252,6 +214,7 @@ Row execute_run(const RunSpec& run, const RunnerConfig& config,
   row.seed = run.seed;
   row.budget = run.budget;
   row.model = run.model;
+  row.commit = config.commit;
 
   const std::string prefix = (fs::path(scratch_root(config)) /
                               ("flax-run-" + std::to_string(getpid()) + "-" +
@@ -276,21 +239,21 @@ Row execute_run(const RunSpec& run, const RunnerConfig& config,
 
   switch (outcome.end) {
     case ChildOutcome::End::kSpawnFailed:
-      row.status = "spawn-failed";
+      row.status = RunStatus::kSpawnFailed;
       row.error = outcome.error;
       break;
     case ChildOutcome::End::kInterrupted:
-      row.status = "interrupted";
+      row.status = RunStatus::kInterrupted;
       row.error = "the benchmark was interrupted";
       break;
     case ChildOutcome::End::kTimedOut:
-      row.status = "timeout";
+      row.status = RunStatus::kTimeout;
       row.error = with_stderr("killed after " + format_number(limits.wall_seconds) +
                                   " s (budget + grace)",
                               stderr_path);
       break;
     case ChildOutcome::End::kSignaled:
-      row.status = "crash";
+      row.status = RunStatus::kCrash;
       row.error = with_stderr("killed by " + signal_name(outcome.signal), stderr_path);
       break;
     case ChildOutcome::End::kExited: {
@@ -303,12 +266,15 @@ Row execute_run(const RunSpec& run, const RunnerConfig& config,
                                 stderr_path);
         break;
       }
-      if (row.status != "solved") {
-        if (row.error.empty()) row.error = with_stderr("planner status " + row.status, stderr_path);
+      if (row.status != RunStatus::kSolved) {
+        if (row.error.empty()) {
+          row.error = with_stderr(std::string("planner status ") + to_string(row.status),
+                                  stderr_path);
+        }
         break;
       }
       if (!fs::exists(plan_path, ec)) {
-        row.status = "invalid-plan";
+        row.status = RunStatus::kInvalidPlan;
         row.error = "the planner reported a plan but wrote no plan file";
         break;
       }
@@ -316,7 +282,7 @@ Row execute_run(const RunSpec& run, const RunnerConfig& config,
       PlanChecker checker = config.checker ? config.checker : default_plan_checker();
       std::string problem = checker(run, plan_path, &length, &cost);
       if (!problem.empty()) {
-        row.status = "invalid-plan";
+        row.status = RunStatus::kInvalidPlan;
         row.error = problem + (plan_valid ? " (the planner claimed it valid)" : "");
         break;
       }
@@ -324,7 +290,7 @@ Row execute_run(const RunSpec& run, const RunnerConfig& config,
       row.plan_cost = cost;
       double planner_time = row.planner_time_s.value_or(row.time_s);
       if (planner_time > run.budget + kBudgetTolerance) {
-        row.status = "over-budget";
+        row.status = RunStatus::kOverBudget;
         row.error = "solved after " + format_number(planner_time) + " s, budget " +
                     format_number(run.budget) + " s";
         break;
@@ -381,13 +347,13 @@ BenchSummary run_benchmark(const std::vector<RunSpec>& runs, const RunnerConfig&
       if (index >= todo.size()) return;
       try {
         Row row = execute_run(*todo[index], shared_config, &stop);
-        if (row.status == "interrupted") return;
+        if (row.status == RunStatus::kInterrupted) return;
         writer.append(row);
         std::lock_guard<std::mutex> lock(mutex);
         ++summary.executed;
         if (row.solved) ++summary.solved;
         summary.overheads.push_back(row.harness_overhead_s);
-        if (row.status == "invalid-plan") {
+        if (row.status == RunStatus::kInvalidPlan) {
           ++summary.invalid_plans;
           progress.message("flax bench: WARNING: INVALID PLAN: " + row.suite + "/" + row.task +
                            " method " + row.method + " seed " + std::to_string(row.seed) + ": " +

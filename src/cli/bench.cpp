@@ -15,6 +15,7 @@
 #include "cli/command.hpp"
 #include "flax/bench.hpp"
 #include "flax/errors.hpp"
+#include "flax/methods.hpp"
 
 namespace flax::cli {
 namespace {
@@ -62,14 +63,12 @@ std::vector<std::string> split_words(const std::string& text) {
 }
 
 int run(const BenchArgs& args) {
-  static const std::vector<std::string> known = {"pure", "ploi", "ploi+comp", "ploi+relax",
-                                                 "flax"};
   if (args.planner_command.empty()) {
+    const std::vector<std::string> known = method_names();
     for (const std::string& method : args.methods) {
       if (std::find(known.begin(), known.end(), method) == known.end()) {
         throw FlaxError(ExitCode::kUsage, "flax bench: unknown method \"" + method +
-                                              "\" (expected pure, ploi, ploi+comp, ploi+relax "
-                                              "or flax)");
+                                              "\" (expected " + method_list_text() + ")");
       }
     }
   }
@@ -166,6 +165,8 @@ int run(const BenchArgs& args) {
   if (config.command.empty()) {
     throw FlaxError(ExitCode::kUsage, "flax bench: --planner-command is empty");
   }
+  // Rows whose child wrote no stats still say which build ran them; a foreign planner's is unknown.
+  if (args.planner_command.empty()) config.commit = build_commit();
   config.grace_seconds = args.grace;
   config.memory_mb = args.memory_mb;
   config.keep_plans_dir = args.keep_plans;
@@ -206,7 +207,7 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--suite", args->suites, "Suite folders (every .pddl but the domain is a task)")
       ->required()
       ->expected(1, INT_MAX);
-  app.add_option("--method", args->methods, "Methods: pure, ploi, ploi+comp, ploi+relax, flax")
+  app.add_option("--method", args->methods, "Methods: " + method_list_text())
       ->required()
       ->expected(1, INT_MAX);
   app.add_option("--seeds", args->seeds, "Number of seeds (one model each), default 1");

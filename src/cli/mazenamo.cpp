@@ -16,7 +16,7 @@
 #include "cli/command.hpp"
 #include "flax/errors.hpp"
 #include "flax/mazenamo.hpp"
-#include "methods/dataset_builder.hpp"
+#include "flax/training.hpp"
 
 namespace flax::cli {
 namespace {
@@ -44,7 +44,7 @@ std::array<T, N> parse_list(const std::string& text, const char* option) {
 }
 
 struct GenerateArgs {
-  methods::DatasetOptions options;
+  training::DatasetOptions options;
   std::string thresholds, quota;
 };
 
@@ -53,7 +53,7 @@ int run_generate(GenerateArgs& args) {
     args.options.thresholds = parse_list<double, 3>(args.thresholds, "--thresholds");
   }
   if (!args.quota.empty()) args.options.quota = parse_list<int64_t, 4>(args.quota, "--quota");
-  methods::DatasetSummary summary = methods::build_dataset(args.options, &std::cerr);
+  training::DatasetSummary summary = training::build_dataset(args.options, &std::cerr);
   if (args.options.solve) {
     fmt::print("kept: easy {} medium {} hard {} expert {}; discarded: trivial {} unsolved {} "
                "too-hard {} over-quota {}; {} mazes decided ({} resumed){}\n",
@@ -148,7 +148,7 @@ std::function<int()> setup(CLI::App& app) {
     if (time_app->parsed()) {
       fmt::print("task\tstatus\tsolve_seconds\tplan_length\texpansions\n");
       for (const std::string& file : timing->tasks) {
-        methods::SolveRun run = methods::solve_for_dataset(
+        training::SolveRun run = training::solve_for_dataset(
             mazenamo::load_task_or_map(file, timing->domain), timing->engine, timing->cap, 0);
         fmt::print("{}\t{}\t{:.4f}\t{}\t{}\n", file, run.status, run.seconds, run.plan_length,
                    run.expansions);

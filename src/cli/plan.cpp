@@ -26,6 +26,7 @@
 #include "flax/learn.hpp"
 #include "flax/methods.hpp"
 #include "flax/rules.hpp"
+#include "flax/run_record.hpp"
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
 #include "flax/search.hpp"
@@ -56,7 +57,7 @@ struct PlanOptions {
 
 // What one planning call produced; the only thing the reporting code reads.
 struct PlanOutcome {
-  std::string status = "error";  // the stats-json vocabulary
+  RunStatus status = RunStatus::kError;
   ExitCode exit_code = ExitCode::kInternal;
   std::optional<Plan> plan;       // set only when validated
   int64_t plan_cost = 0;
@@ -137,8 +138,8 @@ MethodInputs method_inputs(const PlanOptions& options, const LiftedTask& task) {
   return inputs;
 }
 
-// Runs the chosen method. Its plan has been validated on the full task by the methods layer;
-// it is validated once more here, since a wrong plan must never reach the user.
+// Runs the chosen method. Its plan has been validated on the full task, once, by solve() inside
+// the methods layer (flax/solve.hpp); this file trusts that result.
 PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
                              const MethodInputs& inputs, const Deadline& deadline) {
   MethodOptions method_options;
@@ -158,7 +159,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   PlanOutcome outcome;
   outcome.method = to_string(inputs.method);
   outcome.model = inputs.model_path;
-  outcome.status = to_string(result.status);
+  outcome.status = run_status(result.status);
   outcome.exit_code = exit_code_for(result.status);
   for (const StepReport& step : result.steps) {
     outcome.grounding = step.grounding;
@@ -172,14 +173,16 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
     if (result.status == SearchStatus::kUnsolvable) outcome.detail = step.detail;
   }
   outcome.steps = std::move(result.steps);
-  if (result.status == SearchStatus::kSolved && result.plan) {
-    const ValidationResult validation = validate(task, *result.plan);
-    if (!validation.valid) {
-      throw FlaxError(ExitCode::kInternal, "flax: internal error: the " + outcome.method +
-                                               " plan failed validation: " + validation.message);
+  if (result.status == SearchStatus::kSolved) {
+    // The methods layer returns a status "solved" only with a plan that solve() validated on the
+    // full task; anything else is a broken contract, never a plan to print.
+    if (!result.plan) {
+      throw FlaxError(ExitCode::kInternal,
+                      "flax: internal error: the " + outcome.method + " method reported a plan "
+                      "but returned none");
     }
     outcome.plan = std::move(result.plan);
-    outcome.plan_cost = validation.cost;
+    outcome.plan_cost = result.plan_cost;
   }
   return outcome;
 }
@@ -188,7 +191,8 @@ void print_explanation(const PlanOutcome& outcome, const LiftedTask& task) {
   std::string text = fmt::format("method {} on {} objects\n", outcome.method, task.num_objects());
   for (size_t i = 0; i < outcome.steps.size(); ++i) {
     const StepReport& step = outcome.steps[i];
-    text += fmt::format("step {}: {:<10} objects {:>5}", i + 1, step.step, step.objects);
+    text += fmt::format("step {}: {:<10} objects {:>5}", i + 1, to_string(step.step),
+                        step.objects);
     if (step.threshold) text += fmt::format("  threshold {:.4f}", *step.threshold);
     text += fmt::format("  at {:.3f} s  took {:.3f} s (grounding {:.3f} s)  {}{}\n",
                         step.started_at, step.seconds, step.ground_seconds, to_string(step.status),
@@ -207,57 +211,39 @@ void print_explanation(const PlanOutcome& outcome, const LiftedTask& task) {
   std::fputs(text.c_str(), stderr);
 }
 
+// The stats file: the run's record (flax/run_record.hpp, docs/stats-json.md).
 nlohmann::json stats_json(const PlanOptions& options, const PlanOutcome& outcome,
                           const LiftedTask* task, double total_seconds) {
-  nlohmann::json json;
-  json["status"] = outcome.status;
-  json["exit_code"] = static_cast<int>(outcome.exit_code);
-  json["method"] = outcome.method;
-  json["model"] = outcome.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(outcome.model);
-  json["search"] = options.engine;
-  json["time_limit"] = std::isinf(options.time_limit) ? nlohmann::json(nullptr)
-                                                      : nlohmann::json(options.time_limit);
-  json["memory_limit_mb"] = options.memory_limit_mb;
-  json["node_limit"] = options.node_limit;
-  json["total_seconds"] = total_seconds;
-  json["plan_length"] = outcome.plan ? outcome.plan->steps.size() : 0;
-  json["plan_cost"] = outcome.plan_cost;
-  json["plan_valid"] = outcome.plan.has_value();
-  json["peak_memory_kb"] = process_peak_memory_kb();
-  json["objects_total"] = task ? task->num_objects() : 0;
-  json["steps"] = nlohmann::json::array();
-  for (const StepReport& step : outcome.steps) {
-    nlohmann::json added = nlohmann::json::array();
-    for (const AddedObject& a : step.added) added.push_back({{"name", a.name}, {"reason", a.reason}});
-    json["steps"].push_back({{"step", step.step},
-                             {"objects", step.objects},
-                             {"threshold", step.threshold ? nlohmann::json(*step.threshold)
-                                                          : nlohmann::json(nullptr)},
-                             {"started_at", step.started_at},
-                             {"seconds", step.seconds},
-                             {"ground_seconds", step.ground_seconds},
-                             {"status", to_string(step.status)},
-                             {"plan_valid_on_full", step.plan_valid_on_full},
-                             {"operators", step.grounding.operators},
-                             {"expansions", step.search.expansions},
-                             {"added", added}});
-  }
-  json["grounding"] = {{"atoms", outcome.grounding.reachable_atoms},
-                       {"static_atoms", outcome.grounding.static_atoms},
-                       {"operators", outcome.grounding.operators},
-                       {"variables", outcome.grounding.variables},
-                       {"mutex_groups", outcome.grounding.mutex_groups},
-                       {"state_bytes", outcome.search.state_bytes > 0
-                                           ? outcome.search.state_bytes
-                                           : outcome.grounding.state_bytes},
-                       {"seconds", outcome.grounding.seconds}};
-  json["search_stats"] = {{"expansions", outcome.search.expansions},
-                          {"evaluations", outcome.search.evaluations},
-                          {"generated", outcome.search.generated},
-                          {"registered_states", outcome.search.registered_states},
-                          {"seconds", outcome.search.seconds}};
-  if (!outcome.detail.empty()) json["detail"] = outcome.detail;
-  return json;
+  RunRecord record;
+  record.status = outcome.status;
+  record.exit_code = static_cast<int>(outcome.exit_code);
+  record.method = outcome.method;
+  if (!outcome.model.empty()) record.model = outcome.model;
+  record.search = options.engine;
+  if (!std::isinf(options.time_limit)) record.time_limit = options.time_limit;
+  record.memory_limit_mb = options.memory_limit_mb;
+  record.node_limit = options.node_limit;
+  record.total_seconds = total_seconds;
+  record.plan_length = outcome.plan ? static_cast<int64_t>(outcome.plan->steps.size()) : 0;
+  record.plan_cost = outcome.plan_cost;
+  record.plan_valid = outcome.plan.has_value();
+  record.peak_memory_kb = process_peak_memory_kb();
+  record.objects_total = task ? task->num_objects() : 0;
+  for (const StepReport& step : outcome.steps) record.steps.push_back(to_record(step));
+  const GroundingStats& g = outcome.grounding;
+  record.grounding = GroundingRecord{
+      .atoms = g.reachable_atoms, .static_atoms = g.static_atoms, .operators = g.operators,
+      .variables = g.variables, .mutex_groups = g.mutex_groups,
+      .state_bytes = outcome.search.state_bytes > 0 ? outcome.search.state_bytes : g.state_bytes,
+      .seconds = g.seconds};
+  const SearchStats& s = outcome.search;
+  record.search_stats = SearchRecord{.expansions = s.expansions, .evaluations = s.evaluations,
+                                     .generated = s.generated,
+                                     .registered_states = s.registered_states,
+                                     .seconds = s.seconds};
+  record.detail = outcome.detail;
+  record.commit = build_commit();
+  return record;
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
@@ -281,7 +267,8 @@ void print_statistics(const PlanOutcome& outcome, double total_seconds) {
       "expansions: {}\nevaluations: {}\ngenerated: {}\nsearch time: {:.3f} s\n", s.expansions,
       s.evaluations, s.generated, s.seconds);
   text += fmt::format("peak memory: {} KB\n", process_peak_memory_kb());
-  text += fmt::format("total time: {:.3f} s\nstatus: {}\n", total_seconds, outcome.status);
+  text += fmt::format("total time: {:.3f} s\nstatus: {}\n", total_seconds,
+                      to_string(outcome.status));
   if (outcome.plan) {
     text += fmt::format("plan length: {}\nplan cost: {}\n", outcome.plan->steps.size(),
                         outcome.plan_cost);
@@ -302,14 +289,14 @@ int run_plan(const PlanOptions& options) {
     const auto engines = search_engines();
     if (std::find(engines.begin(), engines.end(), options.engine) == engines.end()) {
       throw FlaxError(ExitCode::kUsage, "flax plan: unknown --search '" + options.engine +
-                                            "' (expected one of: " + fmt::format("{}", fmt::join(engines, ", ")) + ")");
+                                            "' (expected one of: " + engine_list_text() + ")");
     }
     task = load_task(options.domain, options.problem);
     const MethodInputs inputs = method_inputs(options, *task);
     outcome = plan_with_method(*task, options, inputs, deadline);
   } catch (const FlaxError& error) {
     if (!options.stats_json.empty()) {
-      outcome.status = "error";
+      outcome.status = RunStatus::kError;
       outcome.exit_code = error.code();
       outcome.detail = error.what();
       write_text_file(options.stats_json,
@@ -343,7 +330,7 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("domain", options->domain, "PDDL domain file")->required();
   app.add_option("problem", options->problem, "PDDL problem file")->required();
   app.add_option("--search", options->engine,
-                 "lama-first (default), gbfs-ff, astar-lmcut, astar-blind or astar-hmax");
+                 "the search engine (default lama-first): " + engine_list_text());
   app.add_option("--time-limit", options->time_limit,
                  "seconds for the whole call (parsing, grounding, search)")
       ->check(CLI::PositiveNumber);
@@ -357,8 +344,8 @@ std::function<int()> setup(CLI::App& app) {
                  "write statistics as JSON (docs/stats-json.md)");
   app.add_flag("-q,--quiet", options->quiet, "no statistics on stderr");
   app.add_option("--method", options->method,
-                 "flax, ploi, ploi+comp, ploi+relax or pure (default: flax where the domain ships "
-                 "a model and rules, else pure; docs/methods.md)");
+                 method_list_text() + " (default: flax where the domain ships a model and rules, else "
+                 "pure; docs/methods.md)");
   app.add_option("--model", options->model, "importance model (default: data/models/DOMAIN.json)");
   app.add_option("--seed", options->seed,
                  "training seed of the shipped model to use: 0 (default) is data/models/DOMAIN.json, "

@@ -17,6 +17,7 @@
 #include "flax/errors.hpp"
 #include "flax/mazenamo.hpp"
 #include "flax/plan.hpp"
+#include "flax/run_record.hpp"
 
 namespace flax::cli {
 namespace {
@@ -38,18 +39,20 @@ std::vector<std::pair<std::string, mazenamo::ObjectSet>> read_sets(const std::st
                                                                    int step) {
   std::ifstream in(path);
   if (!in) throw FlaxError(ExitCode::kBadInput, path + ": cannot read the stats file");
-  nlohmann::json stats;
+  RunRecord stats;
   try {
-    stats = nlohmann::json::parse(in);
+    stats = run_record_from_json(nlohmann::json::parse(in));
   } catch (const nlohmann::json::exception& error) {
     throw FlaxError(ExitCode::kBadInput, path + ": not JSON: " + error.what());
+  } catch (const FlaxError& error) {
+    throw FlaxError(ExitCode::kBadInput, path + ": " + error.what());
   }
-  if (!stats.contains("steps") || !stats["steps"].is_array() || stats["steps"].empty()) {
+  if (stats.steps.empty()) {
     throw FlaxError(ExitCode::kBadInput,
                     path + ": no steps (write it with flax plan --method flax|ploi|... "
                            "--stats-json)");
   }
-  const nlohmann::json& steps = stats["steps"];
+  const std::vector<StepRecord>& steps = stats.steps;
   size_t last = steps.size();
   if (step > 0) {
     if (static_cast<size_t>(step) > steps.size()) {
@@ -60,23 +63,22 @@ std::vector<std::pair<std::string, mazenamo::ObjectSet>> read_sets(const std::st
   } else {
     // The fallback to the full task keeps everything: show the sets the method itself built.
     for (size_t i = 0; i < steps.size(); ++i) {
-      const std::string name = steps[i].value("step", "");
-      if ((name == "full" || name == "fallback") && i > 0) {
+      if ((steps[i].step == StepKind::kFull || steps[i].step == StepKind::kFallback) && i > 0) {
         last = i;
         break;
       }
     }
   }
   std::vector<std::pair<std::string, mazenamo::ObjectSet>> sets;
-  try {
-    for (size_t i = 0; i < last; ++i) {
-      for (const auto& added : steps[i].at("added")) {
-        sets.emplace_back(added.at("name").get<std::string>(),
-                          set_from_reason(added.at("reason").get<std::string>()));
-      }
+  for (size_t i = 0; i < last; ++i) {
+    if (!steps[i].added) {
+      throw FlaxError(ExitCode::kBadInput,
+                      fmt::format("{}: steps[{}].added: missing (a stats file of flax plan has "
+                                  "it on every step)", path, i));
     }
-  } catch (const nlohmann::json::exception& error) {
-    throw FlaxError(ExitCode::kBadInput, path + ": malformed steps: " + error.what());
+    for (const AddedObject& added : *steps[i].added) {
+      sets.emplace_back(added.name, set_from_reason(added.reason));
+    }
   }
   return sets;
 }

@@ -25,10 +25,17 @@
 #include "flax/learn.hpp"
 #include "flax/methods.hpp"
 #include "flax/pddl.hpp"
-#include "methods/labels.hpp"
+#include "flax/training.hpp"
 
 namespace flax::cli {
 namespace {
+
+using training::LabelOptions;
+using training::LabelSet;
+using training::LabelStatus;
+using training::TaskLabel;
+using training::label_problems;
+using training::problem_files;
 
 struct TrainCliOptions {
   std::string domain;
@@ -101,10 +108,25 @@ int run_train(const TrainCliOptions& options) {
   training.epochs = options.epochs;
   training.batch_size = options.batch_size;
   training.learning_rate = options.learning_rate;
+  const int num_examples = static_cast<int>(set.examples.size());
+  const bool validated =
+      validation_set_size(num_examples, training.validation_fraction) > 0;
   if (!options.quiet) {
+    if (!validated) {
+      fmt::print(stderr,
+                 "flax train: {} labelled task{} too few to hold out a validation set "
+                 "({:.0f}% of them rounds to none); training on all of them and keeping the "
+                 "last epoch\n",
+                 num_examples, num_examples == 1 ? " is" : "s are", training.validation_fraction * 100);
+    }
     training.on_epoch = [&](const EpochReport& report) {
-      fmt::print(stderr, "epoch {}/{} train loss {:.5f} validation loss {:.5f}\n",
-                 report.epoch + 1, options.epochs, report.train_loss, report.validation_loss);
+      if (validated) {
+        fmt::print(stderr, "epoch {}/{} train loss {:.5f} validation loss {:.5f}\n",
+                   report.epoch + 1, options.epochs, report.train_loss, report.validation_loss);
+      } else {
+        fmt::print(stderr, "epoch {}/{} train loss {:.5f}\n", report.epoch + 1, options.epochs,
+                   report.train_loss);
+      }
     };
   }
   ImportanceModel model = train_importance_model(set.examples, training);
@@ -115,8 +137,13 @@ int run_train(const TrainCliOptions& options) {
   provenance.label_time_cap_seconds = labels.time_cap_seconds;
   model.save(options.out);
   if (!options.quiet) {
-    fmt::print(stderr, "saved {} (kept epoch {}, validation loss {:.5f})\n", options.out,
-               provenance.best_epoch + 1, provenance.final_validation_loss);
+    if (validated) {
+      fmt::print(stderr, "saved {} (kept epoch {}, validation loss {:.5f})\n", options.out,
+                 provenance.best_epoch + 1, provenance.final_validation_loss);
+    } else {
+      fmt::print(stderr, "saved {} (kept epoch {}, the last; no validation set)\n",
+                 options.out, provenance.best_epoch + 1);
+    }
   }
   return 0;
 }

@@ -38,6 +38,11 @@ void shuffle(std::vector<size_t>& items, learn::SplitMix64& rng) {
 
 }  // namespace
 
+int validation_set_size(int num_examples, double fraction) {
+  const long held_out = std::lround(fraction * static_cast<double>(num_examples));
+  return held_out >= num_examples ? 0 : static_cast<int>(held_out);
+}
+
 ImportanceModel train_importance_model(const std::vector<LabeledTask>& examples,
                                        const TrainingOptions& options) {
   if (examples.empty())
@@ -76,9 +81,8 @@ ImportanceModel train_importance_model(const std::vector<LabeledTask>& examples,
   std::vector<size_t> order(examples.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   shuffle(order, rng);
-  size_t num_validation = static_cast<size_t>(
-      std::lround(options.validation_fraction * static_cast<double>(examples.size())));
-  if (num_validation >= examples.size()) num_validation = 0;
+  const size_t num_validation = static_cast<size_t>(
+      validation_set_size(static_cast<int>(examples.size()), options.validation_fraction));
   std::vector<size_t> validation(order.begin(), order.begin() + num_validation);
   std::vector<size_t> training(order.begin() + num_validation, order.end());
   std::sort(validation.begin(), validation.end());

@@ -1,4 +1,4 @@
-// The five methods as policies over restrict / relax / complement / plan_attempt.
+// The five methods as policies over restrict / relax / complement / solve.
 
 #include <algorithm>
 #include <chrono>
@@ -22,16 +22,34 @@ const char* to_string(Method method) {
   return "?";
 }
 
-std::vector<std::string> method_names() { return {"flax", "ploi", "ploi+comp", "ploi+relax", "pure"}; }
+const std::vector<Method>& all_methods() {
+  static const std::vector<Method> methods = {Method::kPure, Method::kPloi, Method::kPloiComp,
+                                              Method::kPloiRelax, Method::kFlax};
+  return methods;
+}
+
+std::vector<std::string> method_names() {
+  std::vector<std::string> names;
+  for (Method m : all_methods()) names.push_back(to_string(m));
+  return names;
+}
+
+std::string method_list_text() {
+  std::string text;
+  const std::vector<Method>& methods = all_methods();
+  for (size_t i = 0; i < methods.size(); ++i) {
+    if (i > 0) text += i + 1 == methods.size() ? " or " : ", ";
+    text += to_string(methods[i]);
+  }
+  return text;
+}
 
 Method parse_method(const std::string& name) {
-  for (Method m : {Method::kPure, Method::kPloi, Method::kPloiComp, Method::kPloiRelax,
-                   Method::kFlax}) {
+  for (Method m : all_methods()) {
     if (name == to_string(m)) return m;
   }
   throw FlaxError(ExitCode::kUsage,
-                  fmt::format("unknown method '{}', expected flax, ploi, ploi+comp, ploi+relax or pure",
-                              name));
+                  fmt::format("unknown method '{}', expected {}", name, method_list_text()));
 }
 
 namespace {
@@ -60,7 +78,7 @@ class MethodRun {
     check_inputs();
     switch (options_.method) {
       case Method::kPure:
-        attempt_full("full");
+        attempt_full(StepKind::kFull);
         break;
       case Method::kPloi:
         ploi_phase(budget_);
@@ -72,7 +90,7 @@ class MethodRun {
         if (!ploi_phase(boundary(options_.step1_fraction)) && !done_) {
           if (relax_phase(boundary(options_.step2_fraction)) || done_) break;
           if (rough_plan_failed_ && !options_.fallback) break;
-          final_attempt("enhanced", set_ids(), {});
+          final_attempt(StepKind::kEnhanced, set_ids(), {});
         }
         break;
       case Method::kFlax:
@@ -108,8 +126,9 @@ class MethodRun {
     }
   }
 
-  SearchOptions search_options() const {
+  SearchOptions search_options(const Deadline& deadline) const {
     SearchOptions search;
+    search.deadline = deadline;
     search.engine = options_.engine;
     search.memory_limit_mb = options_.memory_limit_mb;
     search.node_limit = options_.node_limit;
@@ -148,7 +167,7 @@ class MethodRun {
 
   // Runs one attempt on `objects` (ids of the full task). Returns true when it produced a plan
   // valid on the full task (which then becomes the result).
-  bool attempt(const std::string& step, const std::vector<ObjectId>& objects,
+  bool attempt(StepKind step, const std::vector<ObjectId>& objects,
                const Deadline& deadline, std::vector<AddedObject> added,
                std::optional<double> threshold) {
     StepReport report;
@@ -156,19 +175,19 @@ class MethodRun {
     report.started_at = elapsed();
     report.threshold = threshold;
     report.added = std::move(added);
-    AttemptResult outcome;
+    SolveResult outcome;
     if (static_cast<int>(objects.size()) >= task_.num_objects()) {
       report.objects = task_.num_objects();
-      outcome = plan_attempt(task_, nullptr, search_options(), deadline);
+      outcome = solve(task_, search_options(deadline));
     } else {
       LiftedTask subtask = task_.restrict(objects);
       report.objects = subtask.num_objects();
-      outcome = plan_attempt(subtask, &task_, search_options(), deadline);
+      outcome = solve(subtask, task_, search_options(deadline));
     }
     return record(std::move(report), outcome);
   }
 
-  bool record(StepReport report, const AttemptResult& outcome) {
+  bool record(StepReport report, SolveResult& outcome) {
     report.seconds = elapsed() - report.started_at;
     report.ground_seconds = outcome.grounding.seconds;
     report.status = outcome.status;
@@ -177,12 +196,12 @@ class MethodRun {
     report.search = outcome.search;
     report.plan_valid_on_full = outcome.plan_on_full.has_value();
     last_status_ = outcome.status;
-    bool full = report.objects >= task_.num_objects() && report.step != "relax";
+    bool full = report.objects >= task_.num_objects() && report.step != StepKind::kRelax;
     result_.steps.push_back(std::move(report));
     if (outcome.plan_on_full) {
-      result_.plan = outcome.plan_on_full;
+      result_.plan = std::move(outcome.plan_on_full);
       result_.status = SearchStatus::kSolved;
-      result_.plan_cost = validate(task_, *result_.plan).cost;
+      result_.plan_cost = outcome.cost;
       result_.final_objects = set_ids();
       done_ = true;
       return true;
@@ -195,7 +214,7 @@ class MethodRun {
     return false;
   }
 
-  void attempt_full(const std::string& step) {
+  void attempt_full(StepKind step) {
     std::fill(in_set_.begin(), in_set_.end(), 1);
     attempt(step, set_ids(), budget_, {}, std::nullopt);
   }
@@ -216,7 +235,7 @@ class MethodRun {
       if (scores_[o] > threshold_) add(o, fmt::format("score {:.3f}", scores_[o]), &added);
     }
     while (!deadline.expired()) {
-      if (attempt("ploi", set_ids(), deadline, std::move(added), threshold_)) return true;
+      if (attempt(StepKind::kPloi, set_ids(), deadline, std::move(added), threshold_)) return true;
       if (done_ || is_budget_status(last_status_) || set_is_full()) return false;
       // Unsolvable, or its plan fails on the full task: lower the threshold until some object
       // not yet in the set passes it.
@@ -244,16 +263,15 @@ class MethodRun {
   // Step 2: the rough plan of the rule-relaxed full task; its objects join the set.
   bool relax_phase(const Deadline& deadline) {
     StepReport report;
-    report.step = "relax";
+    report.step = StepKind::kRelax;
     report.started_at = elapsed();
     LiftedTask relaxed = options_.relaxation_rules->apply(task_);
     report.objects = relaxed.num_objects();
-    AttemptResult outcome =
-        plan_attempt(relaxed, &task_, search_options(), deadline);
-    bool have_rough_plan = outcome.plan_on_subtask.has_value();
+    SolveResult outcome = solve(relaxed, task_, search_options(deadline));
+    bool have_rough_plan = outcome.plan.has_value();
     std::vector<AddedObject> added;
     if (have_rough_plan) {
-      for (const PlanStep& step : outcome.plan_on_subtask->steps) {
+      for (const PlanStep& step : outcome.plan->steps) {
         for (ObjectId arg : step.args) {
           auto full_id = task_.find_object(relaxed.object_names[arg]);
           if (full_id) add(*full_id, "rough plan", &added);
@@ -274,11 +292,11 @@ class MethodRun {
     for (const auto& [object, rule] : options_.complementary_rules->complete(task_, before)) {
       add(object, "rule " + rule, &added);
     }
-    final_attempt("complement", set_ids(), std::move(added));
+    final_attempt(StepKind::kComplement, set_ids(), std::move(added));
   }
 
   // The last step: the rest of the budget on `objects`; with fallback, the full task after it.
-  void final_attempt(const std::string& step, const std::vector<ObjectId>& objects,
+  void final_attempt(StepKind step, const std::vector<ObjectId>& objects,
                      std::vector<AddedObject> added) {
     if (!pending_added_.empty()) {
       added.insert(added.end(), pending_added_.begin(), pending_added_.end());
@@ -286,7 +304,7 @@ class MethodRun {
     }
     if (attempt(step, objects, budget_, std::move(added), std::nullopt) || done_) return;
     if (!options_.fallback || budget_.expired() || is_budget_status(last_status_)) return;
-    attempt_full("fallback");
+    attempt_full(StepKind::kFallback);
   }
 
   const LiftedTask& task_;
@@ -304,6 +322,22 @@ class MethodRun {
 };
 
 }  // namespace
+
+StepRecord to_record(const StepReport& step) {
+  StepRecord record;
+  record.step = step.step;
+  record.objects = step.objects;
+  record.threshold = step.threshold;
+  record.started_at = step.started_at;
+  record.seconds = step.seconds;
+  record.ground_seconds = step.ground_seconds;
+  record.status = step.status;
+  record.plan_valid_on_full = step.plan_valid_on_full;
+  record.operators = step.grounding.operators;
+  record.expansions = step.search.expansions;
+  record.added = step.added;
+  return record;
+}
 
 MethodResult run_method(const LiftedTask& task, const MethodOptions& options) {
   return MethodRun(task, options).run();

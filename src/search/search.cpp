@@ -1,8 +1,8 @@
 // run_search(): engine names -> configured engines (the "options are data" table of the design).
 #include "flax/search.hpp"
 
+#include <algorithm>
 #include <functional>
-#include <map>
 #include <memory>
 
 #include "flax/errors.hpp"
@@ -66,8 +66,9 @@ SearchResult astar_with(HeuristicFactory factory, const GroundTask& task, const 
 
 using Engine = std::function<SearchResult(const GroundTask&, const Limits&)>;
 
-const std::map<std::string, Engine>& engines() {
-  static const std::map<std::string, Engine> table = {
+// The one list of engines, in the order --help and error messages name them.
+const std::vector<std::pair<std::string, Engine>>& engines() {
+  static const std::vector<std::pair<std::string, Engine>> table = {
       {"lama-first", lama_first},
       {"gbfs-ff", gbfs_ff},
       {"astar-lmcut",
@@ -84,13 +85,11 @@ const std::map<std::string, Engine>& engines() {
 
 SearchResult run_search(const GroundTask& task, const SearchOptions& options) {
   const auto& table = engines();
-  auto it = table.find(options.engine);
+  auto it = std::find_if(table.begin(), table.end(),
+                         [&](const auto& entry) { return entry.first == options.engine; });
   if (it == table.end()) {
-    std::string known;
-    for (const auto& [name, engine] : table) known += (known.empty() ? "" : ", ") + name;
-    throw FlaxError(ExitCode::kUsage,
-                    "flax: unknown search engine '" + options.engine + "' (expected one of: " +
-                        known + ")");
+    throw FlaxError(ExitCode::kUsage, "flax: unknown search engine '" + options.engine +
+                                          "' (expected one of: " + engine_list_text() + ")");
   }
   Limits limits;
   limits.deadline = options.deadline;
@@ -102,7 +101,15 @@ SearchResult run_search(const GroundTask& task, const SearchOptions& options) {
 int64_t process_peak_memory_kb() { return search::peak_rss_kb(); }
 
 std::vector<std::string> search_engines() {
-  return {"lama-first", "gbfs-ff", "astar-lmcut", "astar-blind", "astar-hmax"};
+  std::vector<std::string> names;
+  for (const auto& [name, engine] : engines()) names.push_back(name);
+  return names;
+}
+
+std::string engine_list_text() {
+  std::string text;
+  for (const auto& [name, engine] : engines()) text += (text.empty() ? "" : ", ") + name;
+  return text;
 }
 
 }  // namespace flax

@@ -9,6 +9,7 @@ namespace flax::bench {
 namespace {
 
 using testing::make_row;
+using testing::make_step;
 
 // Two suites of different budgets, PLOI against Flax; the expected numbers are worked by hand in
 // the comments.
@@ -136,7 +137,7 @@ TEST(Metrics, IncompleteResultsAndInvalidPlansAreFlagged) {
   std::vector<Row> rows = {make_row("s", "p1", "pure", 0, 10, true, 1),
                            make_row("s", "p2", "pure", 0, 10, true, 1),
                            make_row("s", "p1", "flax", 0, 10, false, 1)};
-  rows.back().status = "invalid-plan";
+  rows.back().status = RunStatus::kInvalidPlan;
   rows.back().error = "the plan does not validate: step 3";
   Report report = make_report(rows);
   ASSERT_EQ(report.invalid_plans.size(), 1u);
@@ -163,14 +164,16 @@ TEST(Metrics, TimeBreakdownSumsStepsOtherAndHarness) {
   std::vector<Row> rows;
   Row a = make_row("10x10_easy", "p1", "flax", 0, 5, true, 2.5);
   a.planner_time_s = 2.25;
-  a.steps = {{"ploi", 20, 0.81, 0.5, 0.125, "unsolvable"},
-             {"complement", 40, std::nullopt, 1.5, 0.25, "solved"}};
+  a.steps = {make_step(StepKind::kPloi, 20, 0.81, 0.5, 0.125, SearchStatus::kUnsolvable),
+             make_step(StepKind::kComplement, 40, std::nullopt, 1.5, 0.25,
+                       SearchStatus::kSolved)};
   Row b = make_row("10x10_easy", "p2", "flax", 0, 5, true, 0.625);
   b.planner_time_s = 0.5;
-  b.steps = {{"ploi", 25, 0.81, 0.25, std::nullopt, "solved"}};
+  b.steps = {make_step(StepKind::kPloi, 25, 0.81, 0.25, std::nullopt, SearchStatus::kSolved)};
   Row c = make_row("10x10_easy", "p1", "pure", 0, 5, false, 5.2);
   c.planner_time_s = 5.0;
-  c.steps = {{"full", 169, std::nullopt, 4.75, std::nullopt, "time-limit"}};
+  c.steps = {make_step(StepKind::kFull, 169, std::nullopt, 4.75, std::nullopt,
+                       SearchStatus::kTimeLimit)};
   rows = {a, b, c};
   Report report = make_report(rows);
   const TimeBreakdown& flax = report.time_breakdown.at("flax");

@@ -63,7 +63,7 @@ case "$3" in
   sleep)
     sleep 30 ;;
   ulimit)
-    printf '{"status":"error","exit_code":33,"error":"ulimit %s"}' "$(ulimit -v)" > "$stats"
+    printf '{"status":"error","exit_code":33,"detail":"ulimit %s"}' "$(ulimit -v)" > "$stats"
     exit 33 ;;
 esac
 )SH";
@@ -102,7 +102,7 @@ class RunnerTest : public ::testing::Test {
 
 TEST_F(RunnerTest, SolvedRunIsRevalidatedAndRecordsTheStats) {
   Row row = run("good");
-  EXPECT_EQ(row.status, "solved") << row.error;
+  EXPECT_EQ(row.status, RunStatus::kSolved) << row.error;
   EXPECT_TRUE(row.solved);
   EXPECT_EQ(row.plan_length, 2);
   EXPECT_EQ(row.plan_cost, 2);
@@ -111,7 +111,7 @@ TEST_F(RunnerTest, SolvedRunIsRevalidatedAndRecordsTheStats) {
   ASSERT_EQ(row.steps.size(), 2u);
   EXPECT_EQ(row.steps[0].objects, 2);
   EXPECT_EQ(row.steps[0].threshold, 0.81);
-  EXPECT_EQ(row.steps[1].step, "full");
+  EXPECT_EQ(row.steps[1].step, StepKind::kFull);
   EXPECT_EQ(row.exit_code, 0);
   EXPECT_GT(row.time_s, 0);
   EXPECT_GT(row.peak_memory_kb, 0);
@@ -121,24 +121,24 @@ TEST_F(RunnerTest, SolvedRunIsRevalidatedAndRecordsTheStats) {
 
 TEST_F(RunnerTest, InvalidPlanIsAFailureThatSaysWhy) {
   Row row = run("bad");
-  EXPECT_EQ(row.status, "invalid-plan");
+  EXPECT_EQ(row.status, RunStatus::kInvalidPlan);
   EXPECT_FALSE(row.solved);
   EXPECT_NE(row.error.find("does not validate"), std::string::npos) << row.error;
   EXPECT_NE(row.error.find("claimed it valid"), std::string::npos) << row.error;
   Row missing = run("noplan");
-  EXPECT_EQ(missing.status, "invalid-plan");
+  EXPECT_EQ(missing.status, RunStatus::kInvalidPlan);
   EXPECT_NE(missing.error.find("no plan file"), std::string::npos) << missing.error;
 }
 
 TEST_F(RunnerTest, PlanAfterTheBudgetDoesNotCount) {
   Row row = run("slow");
-  EXPECT_EQ(row.status, "over-budget");
+  EXPECT_EQ(row.status, RunStatus::kOverBudget);
   EXPECT_FALSE(row.solved);
 }
 
 TEST_F(RunnerTest, PlannerFailuresKeepTheirStatus) {
   Row row = run("unsolvable");
-  EXPECT_EQ(row.status, "unsolvable");
+  EXPECT_EQ(row.status, RunStatus::kUnsolvable);
   EXPECT_EQ(row.exit_code, 11);
   EXPECT_FALSE(row.solved);
   EXPECT_EQ(row.planner_time_s, 0.5);
@@ -146,24 +146,24 @@ TEST_F(RunnerTest, PlannerFailuresKeepTheirStatus) {
 
 TEST_F(RunnerTest, MissingOrGarbledStatsIsAFailedRowWithTheReason) {
   Row garbled = run("garbled");
-  EXPECT_EQ(garbled.status, "bad-stats");
+  EXPECT_EQ(garbled.status, RunStatus::kBadStats);
   EXPECT_NE(garbled.error.find("not JSON"), std::string::npos) << garbled.error;
   Row weird = run("weird");
-  EXPECT_EQ(weird.status, "bad-stats");
+  EXPECT_EQ(weird.status, RunStatus::kBadStats);
   EXPECT_NE(weird.error.find("unknown status \"happy\""), std::string::npos) << weird.error;
   Row missing = run("nostats");
-  EXPECT_EQ(missing.status, "bad-stats");
+  EXPECT_EQ(missing.status, RunStatus::kBadStats);
   EXPECT_NE(missing.error.find("no stats file"), std::string::npos) << missing.error;
   EXPECT_NE(missing.error.find("something went wrong"), std::string::npos) << missing.error;
   // Without stats, an exit code with a known meaning still names the failure.
   Row oom = run("oom");
-  EXPECT_EQ(oom.status, "memory-limit");
+  EXPECT_EQ(oom.status, RunStatus::kMemoryLimit);
   EXPECT_EQ(oom.exit_code, 22);
 }
 
 TEST_F(RunnerTest, CrashingChildIsOneCrashRow) {
   Row row = run("crash");
-  EXPECT_EQ(row.status, "crash");
+  EXPECT_EQ(row.status, RunStatus::kCrash);
   EXPECT_EQ(row.signal, SIGSEGV);
   EXPECT_EQ(row.exit_code, -1);
   EXPECT_NE(row.error.find("SIGSEGV"), std::string::npos) << row.error;
@@ -174,7 +174,7 @@ TEST_F(RunnerTest, RunawayChildIsKilledAtBudgetPlusGrace) {
   auto start = Clock::now();
   Row row = run("sleep", 0.2);
   double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  EXPECT_EQ(row.status, "timeout");
+  EXPECT_EQ(row.status, RunStatus::kTimeout);
   EXPECT_EQ(row.signal, SIGKILL);
   EXPECT_GE(row.time_s, 0.5);
   EXPECT_LT(elapsed, 3.0);
@@ -183,21 +183,21 @@ TEST_F(RunnerTest, RunawayChildIsKilledAtBudgetPlusGrace) {
 TEST_F(RunnerTest, MemoryCapReachesTheChild) {
   config_.memory_mb = 300;
   Row row = run("ulimit");
-  EXPECT_EQ(row.status, "error");
+  EXPECT_EQ(row.status, RunStatus::kError);
   EXPECT_EQ(row.error, "ulimit 307200");  // kB
 }
 
 TEST_F(RunnerTest, CommandThatCannotStartIsOneRow) {
   config_.command = {dir_.file("no-such-planner")};
   Row row = run("good");
-  EXPECT_EQ(row.status, "spawn-failed");
+  EXPECT_EQ(row.status, RunStatus::kSpawnFailed);
   EXPECT_NE(row.error.find("no-such-planner"), std::string::npos) << row.error;
 }
 
 TEST_F(RunnerTest, ModelOptionOnlyForLearnedMethods) {
-  // The fake planner echoes its arguments into the error of an "error" stats file.
+  // The fake planner echoes its arguments into the detail of an "error" stats file.
   dir_.write("echo.sh",
-             "printf '{\"status\":\"error\",\"error\":\"%s\"}' \"$*\" > \"$1\"\n");
+             "printf '{\"status\":\"error\",\"detail\":\"%s\"}' \"$*\" > \"$1\"\n");
   config_.command = {"/bin/sh", dir_.file("echo.sh"), "{stats}", "{method}", "{model-option}",
                      "b={budget}", "s={seed}"};
   RunSpec learned = spec("flax");

@@ -33,6 +33,20 @@ class ScratchDir {
   std::string path_;
 };
 
+// One step of a row, as the harness records it.
+inline StepRecord make_step(StepKind kind, int64_t objects, std::optional<double> threshold,
+                            double seconds, std::optional<double> ground_seconds,
+                            SearchStatus status) {
+  StepRecord step;
+  step.step = kind;
+  step.objects = objects;
+  step.threshold = threshold;
+  step.seconds = seconds;
+  step.ground_seconds = ground_seconds;
+  step.status = status;
+  return step;
+}
+
 inline Row make_row(const std::string& suite, const std::string& task, const std::string& method,
                     int seed, double budget, bool solved, double time_s) {
   Row row;
@@ -42,7 +56,7 @@ inline Row make_row(const std::string& suite, const std::string& task, const std
   row.seed = seed;
   row.budget = budget;
   row.solved = solved;
-  row.status = solved ? "solved" : "time-limit";
+  row.status = solved ? RunStatus::kSolved : RunStatus::kTimeLimit;
   row.time_s = time_s;
   row.planner_time_s = time_s * 0.9;
   return row;

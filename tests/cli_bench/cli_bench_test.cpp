@@ -20,6 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using flax::bench::read_results;
 using flax::bench::Row;
+using flax::RunStatus;
 
 struct Result {
   int exit_code = -1;
@@ -188,7 +189,7 @@ TEST_F(CliBench, RealPlannerOnTwoReferenceTasks) {
   ASSERT_EQ(rows.size(), 2u);
   for (const Row& row : rows) {
     EXPECT_EQ(row.budget, 5) << "10x10 suites default to the paper's 5 s";
-    EXPECT_EQ(row.status, "solved") << row.error;
+    EXPECT_EQ(row.status, RunStatus::kSolved) << row.error;
     EXPECT_GT(row.plan_length, 0);
     EXPECT_TRUE(row.objects_total.has_value());
   }

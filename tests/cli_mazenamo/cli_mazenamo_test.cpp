@@ -14,7 +14,7 @@
 #include "flax/mazenamo.hpp"
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
-#include "methods/dataset_builder.hpp"
+#include "flax/training.hpp"
 
 namespace {
 
@@ -142,7 +142,7 @@ TEST_F(FlaxMazenamo, GenerateSolvesSortsAndResumes) {
     ++decided;
     int level = -1;
     for (int l = 0; l < 4; ++l) {
-      if (verdict == methods::kLevelNames[l]) level = l;
+      if (verdict == training::kLevelNames[l]) level = l;
     }
     if (level < 0) {
       EXPECT_TRUE(verdict == "trivial" || verdict == "unsolved" || verdict == "too-hard")

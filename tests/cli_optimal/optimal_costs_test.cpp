@@ -25,6 +25,7 @@
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
 #include "flax/search.hpp"
+#include "flax/solve.hpp"
 
 namespace flax {
 namespace {
@@ -103,39 +104,34 @@ void solve_optimally(const IpcTask& entry, double time_limit_s, int64_t node_lim
   };
 
   LiftedTask task = load_task(ipc_dir() + entry.domain_file, ipc_dir() + entry.problem_file);
-  Deadline deadline = Deadline::in_seconds(time_limit_s);
-  GroundingResult grounded = ground(task, deadline);
-  if (grounded.status != GroundingStatus::kOk) {
-    finish(grounded.status == GroundingStatus::kTimeLimit ? "ground-timeout" : "ground-unsolvable");
-    FAIL() << outcome.name << ": grounding did not succeed: " << grounded.reason;
-  }
-
   SearchOptions options;
   options.engine = "astar-lmcut";
-  options.deadline = deadline;
+  options.deadline = Deadline::in_seconds(time_limit_s);
   options.node_limit = node_limit;
-  SearchResult result = run_search(grounded.task, options);
-  outcome.expansions = result.stats.expansions;
+  const SolveResult result = solve(task, options);
+  if (!result.grounded) {
+    finish(result.grounding_status == GroundingStatus::kTimeLimit ? "ground-timeout"
+                                                                   : "ground-unsolvable");
+    FAIL() << outcome.name << ": grounding did not succeed: " << result.detail;
+  }
+  outcome.expansions = result.search.expansions;
   if (result.status != SearchStatus::kSolved) {
     finish(to_string(result.status));
     FAIL() << outcome.name << ": astar-lmcut ended with " << to_string(result.status) << " after "
-           << result.stats.expansions << " expansions (FD: " << entry.fd_expansions
+           << result.search.expansions << " expansions (FD: " << entry.fd_expansions
            << "); the cap is " << time_limit_s << " s / " << node_limit << " nodes";
   }
-  outcome.cost = result.plan_cost;
+  outcome.cost = result.search_cost;
 
-  Plan plan;
-  for (int32_t op : result.plan) {
-    const GroundOperator& ground_op = grounded.task.operators.at(op);
-    plan.steps.push_back(PlanStep{ground_op.action, ground_op.args});
-  }
-  ValidationResult validation = validate(task, plan);
-  outcome.optimal_and_valid = validation.valid && validation.cost == entry.optimal_cost &&
-                              result.plan_cost == entry.optimal_cost;
+  const bool valid = result.plan_on_full.has_value();
+  outcome.optimal_and_valid = valid && result.cost == entry.optimal_cost &&
+                              result.search_cost == entry.optimal_cost;
   finish(outcome.optimal_and_valid ? "optimal" : "wrong");
-  EXPECT_TRUE(validation.valid) << outcome.name << ": " << validation.message;
-  EXPECT_EQ(result.plan_cost, entry.optimal_cost) << outcome.name;
-  EXPECT_EQ(validation.cost, entry.optimal_cost) << outcome.name;
+  EXPECT_TRUE(valid) << outcome.name << ": " << result.invalid_reason;
+  EXPECT_EQ(result.search_cost, entry.optimal_cost) << outcome.name;
+  if (valid) {
+    EXPECT_EQ(result.cost, entry.optimal_cost) << outcome.name;
+  }
 }
 
 void print_table() {

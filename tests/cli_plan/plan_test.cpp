@@ -22,6 +22,7 @@
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
 #include "flax/search.hpp"
+#include "flax/solve.hpp"
 
 namespace flax {
 namespace {
@@ -61,17 +62,9 @@ std::string test_name(const ::testing::TestParamInfo<IpcTask>& info) {
 
 class IpcEasy : public ::testing::TestWithParam<IpcTask> {};
 
-Plan to_plan(const GroundTask& task, const std::vector<int32_t>& ops) {
-  Plan plan;
-  for (int32_t op : ops) plan.steps.push_back({task.operators[op].action, task.operators[op].args});
-  return plan;
-}
-
 TEST_P(IpcEasy, BlindIsOptimalAndSatisficingPlansValidate) {
   const IpcTask& t = GetParam();
   const LiftedTask lifted = load_task(shared("ipc/" + t.domain_file), shared("ipc/" + t.problem_file));
-  GroundingResult grounding = ground(lifted);
-  ASSERT_EQ(grounding.status, GroundingStatus::kOk);
   for (const char* engine : {"astar-blind", "lama-first", "gbfs-ff"}) {
     SearchOptions options;
     options.engine = engine;
@@ -81,19 +74,19 @@ TEST_P(IpcEasy, BlindIsOptimalAndSatisficingPlansValidate) {
       options.node_limit = kBlindNodeLimit;
       options.deadline = Deadline::in_seconds(2);
     }
-    const SearchResult result = run_search(grounding.task, options);
+    const SolveResult result = solve(lifted, options);
+    ASSERT_TRUE(result.grounded) << engine;
     if (blind && (result.status == SearchStatus::kNodeLimit ||
                   result.status == SearchStatus::kTimeLimit)) {
       continue;  // "agrees wherever it finishes"
     }
     ASSERT_EQ(result.status, SearchStatus::kSolved) << engine << ": " << to_string(result.status);
-    const ValidationResult validation = validate(lifted, to_plan(grounding.task, result.plan));
-    ASSERT_TRUE(validation.valid) << engine << ": " << validation.message;
-    EXPECT_EQ(validation.cost, result.plan_cost) << engine;
+    ASSERT_TRUE(result.plan_on_full.has_value()) << engine << ": " << result.invalid_reason;
+    EXPECT_EQ(result.cost, result.search_cost) << engine;
     if (blind) {
-      EXPECT_EQ(result.plan_cost, t.optimal_cost);
+      EXPECT_EQ(result.cost, t.optimal_cost);
     } else {
-      EXPECT_GE(result.plan_cost, t.optimal_cost) << engine;
+      EXPECT_GE(result.cost, t.optimal_cost) << engine;
     }
   }
 }
@@ -110,15 +103,15 @@ TEST(IpcBlind, MustFinish) {
     const std::string domain_dir = problem.substr(0, problem.find('/'));
     const LiftedTask lifted =
         load_task(shared("ipc/" + domain_dir + "/domain.pddl"), shared("ipc/" + problem));
-    GroundingResult grounding = ground(lifted);
-    ASSERT_EQ(grounding.status, GroundingStatus::kOk) << problem;
     SearchOptions options;
     options.engine = "astar-blind";
     options.node_limit = kBlindNodeLimit;
-    const SearchResult result = run_search(grounding.task, options);
+    const SolveResult result = solve(lifted, options);
+    ASSERT_TRUE(result.grounded) << problem;
     ASSERT_EQ(result.status, SearchStatus::kSolved) << problem;
-    EXPECT_EQ(result.plan_cost, optimal) << problem;
-    EXPECT_TRUE(validate(lifted, to_plan(grounding.task, result.plan)).valid) << problem;
+    EXPECT_TRUE(result.plan_on_full.has_value()) << problem << ": " << result.invalid_reason;
+    EXPECT_EQ(result.cost, optimal) << problem;
+    EXPECT_EQ(result.search_cost, optimal) << problem;
   }
 }
 
@@ -126,18 +119,19 @@ TEST(MazeNamo, LamaFirstSolvesEasyTaskWithValidPlan) {
   const LiftedTask lifted =
       load_task(shared("reference/domains/mazenamo.pddl"),
                 shared("reference/mazenamo/10x10_easy/mazenamo_problem_0.pddl"));
-  GroundingResult grounding = ground(lifted);
-  ASSERT_EQ(grounding.status, GroundingStatus::kOk);
   for (const char* engine : {"lama-first", "gbfs-ff"}) {
     SearchOptions options;
     options.engine = engine;
     options.deadline = Deadline::in_seconds(30);
-    const SearchResult result = run_search(grounding.task, options);
+    const SolveResult result = solve(lifted, options);
+    ASSERT_TRUE(result.grounded) << engine;
     ASSERT_EQ(result.status, SearchStatus::kSolved) << engine;
-    const ValidationResult validation = validate(lifted, to_plan(grounding.task, result.plan));
-    EXPECT_TRUE(validation.valid) << engine << ": " << validation.message;
+    ASSERT_TRUE(result.plan_on_full.has_value()) << engine << ": " << result.invalid_reason;
     // Same input, same plan.
-    EXPECT_EQ(run_search(grounding.task, options).plan, result.plan) << engine;
+    const SolveResult again = solve(lifted, options);
+    ASSERT_TRUE(again.plan.has_value()) << engine;
+    EXPECT_EQ(write_plan(*again.plan, lifted), write_plan(*result.plan, lifted)) << engine;
+    EXPECT_EQ(again.search.expansions, result.search.expansions) << engine;
   }
 }
 

@@ -95,7 +95,7 @@ TEST(Methods, PureSolvesAndValidatesOnFullTask) {
   ASSERT_TRUE(result.plan.has_value());
   EXPECT_TRUE(validate(task, *result.plan).valid);
   ASSERT_EQ(result.steps.size(), 1u);
-  EXPECT_EQ(result.steps[0].step, "full");
+  EXPECT_EQ(result.steps[0].step, StepKind::kFull);
   EXPECT_EQ(result.steps[0].objects, task.num_objects());
 }
 
@@ -107,7 +107,7 @@ TEST(Methods, PloiKeepsGoalObjectsAndHighScores) {
   ASSERT_EQ(result.status, SearchStatus::kSolved);
   EXPECT_TRUE(validate(task, *result.plan).valid);
   ASSERT_GE(result.steps.size(), 1u);
-  EXPECT_EQ(result.steps[0].step, "ploi");
+  EXPECT_EQ(result.steps[0].step, StepKind::kPloi);
   ASSERT_TRUE(result.steps[0].threshold.has_value());
   EXPECT_DOUBLE_EQ(*result.steps[0].threshold, 0.81);
 }
@@ -143,7 +143,7 @@ TEST(Methods, RoughPlanRecoversBoxTheGnnMissed) {
   ASSERT_EQ(result.status, SearchStatus::kSolved) << result.steps.size();
   ASSERT_TRUE(validate(task, *result.plan).valid);
   ASSERT_GE(result.steps.size(), 1u);
-  EXPECT_EQ(result.steps[0].step, "relax");
+  EXPECT_EQ(result.steps[0].step, StepKind::kRelax);
   // The relaxed task keeps heavy boxes, so its rough plan is already valid on the full task.
   EXPECT_TRUE(result.steps[0].plan_valid_on_full);
 }
@@ -162,9 +162,9 @@ TEST(Methods, RoughPlanCellsAndRuleRecoverTheLightBox) {
   ASSERT_EQ(result.status, SearchStatus::kSolved);
   ASSERT_TRUE(validate(task, *result.plan).valid);
   ASSERT_EQ(result.steps.size(), 2u);
-  EXPECT_EQ(result.steps[0].step, "relax");
+  EXPECT_EQ(result.steps[0].step, StepKind::kRelax);
   EXPECT_FALSE(result.steps[0].plan_valid_on_full);  // it walked through the box
-  EXPECT_EQ(result.steps[1].step, "complement");
+  EXPECT_EQ(result.steps[1].step, StepKind::kComplement);
   EXPECT_TRUE(added(result.steps[1], light_cell, "rough plan"));
   EXPECT_TRUE(added(result.steps[1], light_box, "rule oat"));
 }
@@ -183,7 +183,7 @@ TEST(Methods, OnlyTheComplementaryRuleRecoversTheCellUnderABox) {
   ASSERT_EQ(result.status, SearchStatus::kSolved);
   ASSERT_TRUE(validate(task, *result.plan).valid);
   ASSERT_EQ(result.steps.size(), 1u);
-  EXPECT_EQ(result.steps[0].step, "complement");
+  EXPECT_EQ(result.steps[0].step, StepKind::kComplement);
   EXPECT_TRUE(added(result.steps[0], box_cell, "rule oat"));
 }
 
@@ -201,7 +201,7 @@ TEST(Methods, FallbackPlansOnFullTaskWhenFinalTaskFails) {
   ASSERT_EQ(with.status, SearchStatus::kSolved);
   ASSERT_EQ(with.steps.size(), 2u);
   EXPECT_EQ(with.steps[0].status, SearchStatus::kUnsolvable);
-  EXPECT_EQ(with.steps[1].step, "fallback");
+  EXPECT_EQ(with.steps[1].step, StepKind::kFallback);
   EXPECT_TRUE(validate(task, *with.plan).valid);
 
   options.fallback = false;
@@ -266,10 +266,10 @@ TEST(Methods, PaperFaithfulStepBoundaries) {
   };
   MethodResult result = run_method(task, options);
   for (const StepReport& step : result.steps) {
-    if (step.step == "ploi") {
+    if (step.step == StepKind::kPloi) {
       EXPECT_LT(step.started_at, 1.2 / 6 + 0.02);
     }
-    if (step.step == "relax") {
+    if (step.step == StepKind::kRelax) {
       EXPECT_LT(step.started_at + step.seconds, 1.2 / 2 + 0.1);
     }
   }

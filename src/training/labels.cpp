@@ -1,5 +1,5 @@
-// Importance labels from optimal plans (contract in labels.hpp).
-#include "methods/labels.hpp"
+// Importance labels from optimal plans (contract in include/flax/training.hpp).
+#include "flax/training.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -21,8 +21,9 @@
 #include "flax/ground_task.hpp"
 #include "flax/pddl.hpp"
 #include "flax/search.hpp"
+#include "flax/solve.hpp"
 
-namespace flax {
+namespace flax::training {
 namespace {
 
 namespace fs = std::filesystem;
@@ -135,13 +136,10 @@ TaskLabel label_task(const LiftedTask& task, const LabelOptions& options) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return label;
   };
-  GroundingResult grounded = ground(task, deadline);
-  if (grounded.status == GroundingStatus::kTimeLimit) return finish(LabelStatus::kTimeLimit);
-  if (grounded.status == GroundingStatus::kUnsolvable) return finish(LabelStatus::kUnsolvable);
   SearchOptions search;
   search.engine = options.engine;
   search.deadline = deadline;
-  const SearchResult result = run_search(grounded.task, search);
+  const SolveResult result = solve(task, search);
   switch (result.status) {
     case SearchStatus::kSolved:
       break;
@@ -153,9 +151,14 @@ TaskLabel label_task(const LiftedTask& task, const LabelOptions& options) {
     case SearchStatus::kExhausted:
       return finish(LabelStatus::kUnsolvable);
   }
+  // Labels from a plan the validator rejects would teach the network a wrong answer.
+  if (!result.plan_on_full) {
+    throw FlaxError(ExitCode::kInternal, task.problem_name + ": the labelling plan is invalid: " +
+                                             result.invalid_reason);
+  }
   std::vector<char> important(task.num_objects(), 0);
-  for (int32_t op : result.plan) {
-    for (ObjectId o : grounded.task.operators.at(op).args) important.at(o) = 1;
+  for (const PlanStep& step : result.plan_on_full->steps) {
+    for (ObjectId o : step.args) important.at(o) = 1;
   }
   for (ObjectId o : task.goal_objects()) important.at(o) = 1;
   for (ObjectId o = 0; o < task.num_objects(); ++o)
@@ -256,4 +259,4 @@ std::vector<std::string> problem_files(const std::vector<std::string>& paths) {
   return files;
 }
 
-}  // namespace flax
+}  // namespace flax::training

@@ -1,4 +1,5 @@
-#include "methods/dataset_builder.hpp"
+// The MazeNamo data-set builder (contract in include/flax/training.hpp).
+#include "flax/training.hpp"
 
 #include <fmt/format.h>
 
@@ -20,8 +21,9 @@
 #include "flax/mazenamo.hpp"
 #include "flax/plan.hpp"
 #include "flax/search.hpp"
+#include "flax/solve.hpp"
 
-namespace flax::methods {
+namespace flax::training {
 
 namespace fs = std::filesystem;
 
@@ -142,24 +144,16 @@ void write_file(const fs::path& path, const std::string& contents) {
 
 SolveRun solve_for_dataset(const LiftedTask& task, const std::string& engine, double cap_seconds,
                            int64_t memory_limit_mb) {
-  SolveRun run;
-  auto start = Clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  Deadline deadline = Deadline::in_seconds(cap_seconds);
-  GroundingResult grounding = ground(task, deadline);
-  if (grounding.status != GroundingStatus::kOk) {
-    run.seconds = elapsed();
-    run.status = grounding.status == GroundingStatus::kUnsolvable ? "unsolved" : "too-hard";
-    return run;
-  }
   SearchOptions search_options;
   search_options.engine = engine;
-  search_options.deadline = deadline;
+  search_options.deadline = Deadline::in_seconds(cap_seconds);
   search_options.memory_limit_mb = memory_limit_mb;
-  SearchResult result = run_search(grounding.task, search_options);
-  run.seconds = elapsed();
-  run.expansions = result.stats.expansions;
-  switch (result.status) {
+  SolveResult solved = solve(task, search_options);
+  SolveRun run;
+  // The level thresholds were calibrated on grounding plus search; validation is not counted.
+  run.seconds = solved.seconds - solved.validate_seconds;
+  run.expansions = solved.search.expansions;
+  switch (solved.status) {
     case SearchStatus::kSolved: break;
     case SearchStatus::kTimeLimit:
     case SearchStatus::kMemoryLimit:
@@ -171,20 +165,14 @@ SolveRun solve_for_dataset(const LiftedTask& task, const std::string& engine, do
       run.status = "unsolved";
       return run;
   }
-  Plan plan;
-  for (int32_t id : result.plan) {
-    const GroundOperator& op = grounding.task.operators[id];
-    plan.steps.push_back(PlanStep{op.action, op.args});
-  }
-  ValidationResult check = validate(task, plan);
-  if (!check.valid) {
+  if (!solved.plan_on_full) {
     throw FlaxError(ExitCode::kInternal,
                     fmt::format("{}: the planner's plan is invalid: {}", task.problem_name,
-                                check.message));
+                                solved.invalid_reason));
   }
   run.status = "solved";
-  run.plan_length = static_cast<int64_t>(plan.steps.size());
-  run.plan_text = write_plan(plan, task);
+  run.plan_length = static_cast<int64_t>(solved.plan_on_full->steps.size());
+  run.plan_text = write_plan(*solved.plan_on_full, task);
   return run;
 }
 
@@ -440,4 +428,4 @@ DatasetSummary build_dataset(const DatasetOptions& options, std::ostream* progre
   return summary;
 }
 
-}  // namespace flax::methods
+}  // namespace flax::training

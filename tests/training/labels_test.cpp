@@ -8,9 +8,9 @@
 
 #include "flax/errors.hpp"
 #include "flax/pddl.hpp"
-#include "methods/labels.hpp"
+#include "flax/training.hpp"
 
-namespace flax {
+namespace flax::training {
 namespace {
 
 namespace fs = std::filesystem;
@@ -109,4 +109,4 @@ TEST(Labels, MissingDirectoryIsBadInput) {
 }
 
 }  // namespace
-}  // namespace flax
+}  // namespace flax::training

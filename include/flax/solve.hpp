@@ -1,0 +1,51 @@
+// solve(): the one way Flax turns a lifted task into a validated plan. Ground, search, map the
+// plan back to the full task, validate it there once, with its cost. The methods, the label
+// generator, the dataset builder and the tests all call this; nothing else chains the grounder,
+// the search and the validator by hand.
+//
+// Contract:
+// - `task` is what is grounded and searched; `full` (defaults to `task`) is what the plan must
+//   hold on. A plan found on `task` is translated to `full` by object names (translate_plan) and
+//   validated there exactly once; `plan_on_full` and `cost` are set only when it is valid, and
+//   callers may trust them without validating again.
+// - The one deadline of `options` covers grounding and search. Grounding that proves the task
+//   unsolvable gives kUnsolvable (with `detail` saying why), grounding out of time kTimeLimit.
+// - A found plan that does not hold on `full` is not an error here: `status` stays kSolved,
+//   `plan` is the plan on `task`, and `invalid_reason` says why it failed on `full`. Whether that
+//   is a bug (task == full) or an expected outcome of pruning (a restriction) is the caller's call.
+// - Deterministic: the same task and options give the same plan and the same expansions.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "flax/ground_task.hpp"
+#include "flax/lifted_task.hpp"
+#include "flax/plan.hpp"
+#include "flax/search.hpp"
+
+namespace flax {
+
+struct SolveResult {
+  SearchStatus status = SearchStatus::kTimeLimit;
+  bool grounded = false;                   // grounding finished with a task to search
+  GroundingStatus grounding_status = GroundingStatus::kOk;
+  std::optional<Plan> plan;                // the plan on the task searched, when solved
+  std::optional<Plan> plan_on_full;        // set only when valid on the full task
+  int64_t cost = 0;                        // the validator's cost of plan_on_full
+  int64_t search_cost = 0;                 // the cost the search reported for `plan`
+  std::string invalid_reason;              // solved, but not valid on the full task: why
+  GroundingStats grounding;
+  SearchStats search;
+  double seconds = 0.0;                    // wall time of the whole call
+  double validate_seconds = 0.0;           // of which: translation and validation
+  std::string detail;                      // e.g. why grounding proved the task unsolvable
+};
+
+// `options.deadline` bounds grounding and search together.
+SolveResult solve(const LiftedTask& task, const SearchOptions& options);
+// Plans on `task` (a restriction or relaxation of `full`) and validates the plan on `full`.
+SolveResult solve(const LiftedTask& task, const LiftedTask& full, const SearchOptions& options);
+
+}  // namespace flax
