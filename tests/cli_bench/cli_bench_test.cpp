@@ -195,4 +195,49 @@ TEST_F(CliBench, RealPlannerOnTwoReferenceTasks) {
   }
 }
 
+// The shipped example alone (no ../shared): every row names the model the planner loaded and the
+// commit of the binary, and the report reads the rows gzipped as they ship in docs/results.
+TEST_F(CliBench, RowsRecordTheModelUsedAndTheCommit) {
+  const std::string source = FLAX_SOURCE_DIR;
+  fs::create_directories(dir_ + "/maze_suite");
+  fs::copy_file(source + "/data/domains/mazenamo.pddl", dir_ + "/maze_suite/domain.pddl");
+  fs::copy_file(source + "/data/examples/mazenamo_10x10.pddl",
+                dir_ + "/maze_suite/mazenamo_10x10.pddl");
+  const std::string out = dir_ + "/maze.jsonl";
+  Result run = run_shell(flax() + " bench --suite " + dir_ + "/maze_suite --method flax --method "
+                         "pure --time-limit 20 --jobs 1 --no-progress --out " + out + kMemory);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  auto rows = read_results(out).rows;
+  ASSERT_EQ(rows.size(), 2u);
+  Result version = run_shell(flax() + " plan " + source + "/data/domains/mazenamo.pddl " + source +
+                             "/data/examples/mazenamo_10x10.pddl --method pure --quiet "
+                             "--stats-json " + dir_ + "/s.json");
+  ASSERT_EQ(version.exit_code, 0) << version.output;
+  const std::string commit =
+      nlohmann::json::parse(std::ifstream(dir_ + "/s.json"))["commit"].get<std::string>();
+  EXPECT_FALSE(commit.empty());
+  for (const Row& row : rows) {
+    EXPECT_EQ(row.status, RunStatus::kSolved) << row.error;
+    EXPECT_EQ(row.commit, commit) << row.method;
+    if (row.method == "pure") {
+      EXPECT_EQ(row.model, "") << "pure loads no model";
+    } else {
+      // No --model-pattern: the planner's shipped model, named by the path it loaded.
+      EXPECT_EQ(fs::path(row.model).filename(), "mazenamo.json") << row.model;
+      EXPECT_TRUE(fs::exists(row.model)) << row.model;
+    }
+  }
+  // gzip the results, as they ship, and report from the archive directly.
+  ASSERT_EQ(run_shell("gzip -k " + out).exit_code, 0);
+  Result plain = run_shell(flax() + " report " + out + " --format json");
+  Result zipped = run_shell(flax() + " report " + out + ".gz --format json");
+  ASSERT_EQ(zipped.exit_code, 0) << zipped.output;
+  EXPECT_EQ(zipped.output, plain.output);
+  // Appending to the archive would corrupt it: bench refuses.
+  Result append = run_shell(flax() + " bench --suite " + dir_ + "/maze_suite --method pure "
+                            "--time-limit 20 --no-progress --out " + out + ".gz" + kMemory);
+  EXPECT_EQ(append.exit_code, 2) << append.output;
+  EXPECT_NE(append.output.find("gzip"), std::string::npos) << append.output;
+}
+
 }  // namespace
