@@ -210,6 +210,7 @@ TEST_F(PlanCommand, PrintsValidatedPlanAndStatistics) {
     EXPECT_EQ(stats["plan_cost"], 3);
     EXPECT_EQ(stats["plan_valid"], true);
     EXPECT_EQ(stats["method"], "pure");
+    EXPECT_TRUE(stats["commit"].is_string() && !stats["commit"].get<std::string>().empty());
     EXPECT_TRUE(stats["time_limit"].is_null());
     EXPECT_GT(stats["peak_memory_kb"].get<int64_t>(), 0);
     EXPECT_EQ(stats["steps"].size(), 1u);
