@@ -101,6 +101,18 @@ Report make_report(const std::vector<Row>& rows, TimeSource time_source) {
   }
   if (!overheads.empty()) report.overhead_median_s = median(overheads);
 
+  // Rows of different builds may not be comparable (a speedup between them moves WPT).
+  std::set<std::string> commits;
+  for (const Row* row : unique) {
+    if (!row->commit.empty()) commits.insert(row->commit);
+  }
+  if (commits.size() > 1) {
+    std::string list;
+    for (const std::string& commit : commits) list += (list.empty() ? "" : ", ") + commit;
+    report.warnings.push_back("the rows come from " + std::to_string(commits.size()) +
+                              " builds (" + list + "); their times may not be comparable");
+  }
+
   for (const Row* row : unique) {
     TimeBreakdown& time = report.time_breakdown[row->method];
     ++time.runs;

@@ -242,5 +242,19 @@ TEST(Render, MarkdownCsvJsonAndSvgCarryTheSameNumbers) {
   EXPECT_NE(log_svg.find("log scale"), std::string::npos);
 }
 
+TEST(Metrics, RowsOfDifferentBuildsAreFlagged) {
+  std::vector<Row> rows = {make_row("10x10_easy", "p1", "ploi", 0, 5, true, 1),
+                           make_row("10x10_easy", "p2", "ploi", 0, 5, true, 1),
+                           make_row("10x10_easy", "p3", "ploi", 0, 5, true, 1)};
+  rows[0].commit = "abc";
+  rows[1].commit = "abc";
+  EXPECT_TRUE(make_report(rows).warnings.empty()) << "one build, and a row that names none";
+  rows[2].commit = "def-dirty";
+  const Report report = make_report(rows);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_EQ(report.warnings[0],
+            "the rows come from 2 builds (abc, def-dirty); their times may not be comparable");
+}
+
 }  // namespace
 }  // namespace flax::bench
