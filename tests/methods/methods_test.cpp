@@ -12,6 +12,7 @@
 #include "flax/mazenamo.hpp"
 #include "flax/methods.hpp"
 #include "flax/pddl.hpp"
+#include "flax/solve.hpp"
 
 namespace flax {
 namespace {
@@ -289,6 +290,64 @@ TEST(Methods, Deterministic) {
 TEST(Methods, UnknownMethodNameIsAUsageError) {
   EXPECT_THROW(parse_method("magic"), FlaxError);
   EXPECT_EQ(parse_method("ploi+comp"), Method::kPloiComp);
+}
+
+// solve(), the primitive every method's attempt is.
+TEST(Solve, FullTaskPlanIsValidatedOnceWithItsCost) {
+  const LiftedTask task = maze(kLightCorridor);
+  SearchOptions options;
+  options.deadline = Deadline::in_seconds(20);
+  const SolveResult result = solve(task, options);
+  ASSERT_EQ(result.status, SearchStatus::kSolved);
+  EXPECT_TRUE(result.grounded);
+  ASSERT_TRUE(result.plan_on_full.has_value()) << result.invalid_reason;
+  ASSERT_TRUE(result.plan.has_value());
+  EXPECT_EQ(write_plan(*result.plan, task), write_plan(*result.plan_on_full, task));
+  const ValidationResult check = validate(task, *result.plan_on_full);
+  EXPECT_TRUE(check.valid);
+  EXPECT_EQ(result.cost, check.cost);
+  EXPECT_EQ(result.search_cost, check.cost);
+  EXPECT_GT(result.search.expansions, 0);
+  EXPECT_LE(result.validate_seconds, result.seconds);
+}
+
+TEST(Solve, RoughPlanThatFailsOnTheFullTaskIsKeptButNotValid) {
+  // Without its light box the corridor is free: the relaxed plan walks through the box's cell.
+  const LiftedTask task = maze(kLightCorridor);
+  const LiftedTask relaxed = relax_rules().apply(task);
+  SearchOptions options;
+  options.deadline = Deadline::in_seconds(20);
+  const SolveResult result = solve(relaxed, task, options);
+  ASSERT_EQ(result.status, SearchStatus::kSolved);
+  ASSERT_TRUE(result.plan.has_value());
+  EXPECT_FALSE(result.plan_on_full.has_value());
+  EXPECT_FALSE(result.invalid_reason.empty());
+  EXPECT_EQ(result.cost, 0);
+}
+
+TEST(Solve, UnsolvableAndOutOfTimeSayWhy) {
+  const LiftedTask task = maze(kLightCorridor);
+  // The robot and the goal cell alone: nothing connects them.
+  std::vector<ObjectId> few;
+  for (const char* name : {"r", "p9", "p14"}) {
+    if (auto id = task.find_object(name)) few.push_back(*id);
+  }
+  ASSERT_EQ(few.size(), 3u);
+  const LiftedTask cut = task.restrict(few);
+  SearchOptions options;
+  options.deadline = Deadline::in_seconds(20);
+  const SolveResult unsolvable = solve(cut, task, options);
+  EXPECT_EQ(unsolvable.status, SearchStatus::kUnsolvable);
+  EXPECT_FALSE(unsolvable.plan.has_value());
+  if (!unsolvable.grounded) {
+    EXPECT_EQ(unsolvable.grounding_status, GroundingStatus::kUnsolvable);
+    EXPECT_EQ(unsolvable.detail.rfind("grounding proved the task unsolvable: ", 0), 0u)
+        << unsolvable.detail;
+  }
+  options.deadline = Deadline::in_seconds(0);
+  const SolveResult late = solve(task, options);
+  EXPECT_EQ(late.status, SearchStatus::kTimeLimit);
+  EXPECT_FALSE(late.plan_on_full.has_value());
 }
 
 }  // namespace
