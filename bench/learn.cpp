@@ -14,7 +14,7 @@
 #include "flax/learn.hpp"
 #include "flax/mazenamo.hpp"
 #include "flax/pddl.hpp"
-#include "methods/labels.hpp"
+#include "flax/training.hpp"
 
 namespace {
 
@@ -65,7 +65,7 @@ void BM_TrainEpoch200Reference10x10(benchmark::State& state) {
     state.SkipWithError(why.c_str());
     return;
   }
-  const auto files = flax::problem_files({root + "/mazenamo/10x10_train"});
+  const auto files = flax::training::problem_files({root + "/mazenamo/10x10_train"});
   const auto domain = flax::load_domain(root + "/domains/mazenamo.pddl");
   std::vector<flax::LabeledTask> examples;
   for (const std::string& file : files) {

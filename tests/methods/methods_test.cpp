@@ -12,6 +12,7 @@
 #include "flax/mazenamo.hpp"
 #include "flax/methods.hpp"
 #include "flax/pddl.hpp"
+#include "flax/solve.hpp"
 
 namespace flax {
 namespace {
@@ -95,7 +96,7 @@ TEST(Methods, PureSolvesAndValidatesOnFullTask) {
   ASSERT_TRUE(result.plan.has_value());
   EXPECT_TRUE(validate(task, *result.plan).valid);
   ASSERT_EQ(result.steps.size(), 1u);
-  EXPECT_EQ(result.steps[0].step, "full");
+  EXPECT_EQ(result.steps[0].step, StepKind::kFull);
   EXPECT_EQ(result.steps[0].objects, task.num_objects());
 }
 
@@ -107,7 +108,7 @@ TEST(Methods, PloiKeepsGoalObjectsAndHighScores) {
   ASSERT_EQ(result.status, SearchStatus::kSolved);
   EXPECT_TRUE(validate(task, *result.plan).valid);
   ASSERT_GE(result.steps.size(), 1u);
-  EXPECT_EQ(result.steps[0].step, "ploi");
+  EXPECT_EQ(result.steps[0].step, StepKind::kPloi);
   ASSERT_TRUE(result.steps[0].threshold.has_value());
   EXPECT_DOUBLE_EQ(*result.steps[0].threshold, 0.81);
 }
@@ -143,7 +144,7 @@ TEST(Methods, RoughPlanRecoversBoxTheGnnMissed) {
   ASSERT_EQ(result.status, SearchStatus::kSolved) << result.steps.size();
   ASSERT_TRUE(validate(task, *result.plan).valid);
   ASSERT_GE(result.steps.size(), 1u);
-  EXPECT_EQ(result.steps[0].step, "relax");
+  EXPECT_EQ(result.steps[0].step, StepKind::kRelax);
   // The relaxed task keeps heavy boxes, so its rough plan is already valid on the full task.
   EXPECT_TRUE(result.steps[0].plan_valid_on_full);
 }
@@ -162,9 +163,9 @@ TEST(Methods, RoughPlanCellsAndRuleRecoverTheLightBox) {
   ASSERT_EQ(result.status, SearchStatus::kSolved);
   ASSERT_TRUE(validate(task, *result.plan).valid);
   ASSERT_EQ(result.steps.size(), 2u);
-  EXPECT_EQ(result.steps[0].step, "relax");
+  EXPECT_EQ(result.steps[0].step, StepKind::kRelax);
   EXPECT_FALSE(result.steps[0].plan_valid_on_full);  // it walked through the box
-  EXPECT_EQ(result.steps[1].step, "complement");
+  EXPECT_EQ(result.steps[1].step, StepKind::kComplement);
   EXPECT_TRUE(added(result.steps[1], light_cell, "rough plan"));
   EXPECT_TRUE(added(result.steps[1], light_box, "rule oat"));
 }
@@ -183,7 +184,7 @@ TEST(Methods, OnlyTheComplementaryRuleRecoversTheCellUnderABox) {
   ASSERT_EQ(result.status, SearchStatus::kSolved);
   ASSERT_TRUE(validate(task, *result.plan).valid);
   ASSERT_EQ(result.steps.size(), 1u);
-  EXPECT_EQ(result.steps[0].step, "complement");
+  EXPECT_EQ(result.steps[0].step, StepKind::kComplement);
   EXPECT_TRUE(added(result.steps[0], box_cell, "rule oat"));
 }
 
@@ -201,7 +202,7 @@ TEST(Methods, FallbackPlansOnFullTaskWhenFinalTaskFails) {
   ASSERT_EQ(with.status, SearchStatus::kSolved);
   ASSERT_EQ(with.steps.size(), 2u);
   EXPECT_EQ(with.steps[0].status, SearchStatus::kUnsolvable);
-  EXPECT_EQ(with.steps[1].step, "fallback");
+  EXPECT_EQ(with.steps[1].step, StepKind::kFallback);
   EXPECT_TRUE(validate(task, *with.plan).valid);
 
   options.fallback = false;
@@ -269,10 +270,10 @@ TEST(Methods, PaperFaithfulStepBoundaries) {
   };
   MethodResult result = run_method(task, options);
   for (const StepReport& step : result.steps) {
-    if (step.step == "ploi") {
+    if (step.step == StepKind::kPloi) {
       EXPECT_LT(step.started_at, 1.2 / 6 + 0.02);
     }
-    if (step.step == "relax") {
+    if (step.step == StepKind::kRelax) {
       EXPECT_LT(step.started_at + step.seconds, 1.2 / 2 + 0.1);
     }
   }
@@ -292,6 +293,64 @@ TEST(Methods, Deterministic) {
 TEST(Methods, UnknownMethodNameIsAUsageError) {
   EXPECT_THROW(parse_method("magic"), FlaxError);
   EXPECT_EQ(parse_method("ploi+comp"), Method::kPloiComp);
+}
+
+// solve(), the primitive every method's attempt is.
+TEST(Solve, FullTaskPlanIsValidatedOnceWithItsCost) {
+  const LiftedTask task = maze(kLightCorridor);
+  SearchOptions options;
+  options.deadline = Deadline::in_seconds(20);
+  const SolveResult result = solve(task, options);
+  ASSERT_EQ(result.status, SearchStatus::kSolved);
+  EXPECT_TRUE(result.grounded);
+  ASSERT_TRUE(result.plan_on_full.has_value()) << result.invalid_reason;
+  ASSERT_TRUE(result.plan.has_value());
+  EXPECT_EQ(write_plan(*result.plan, task), write_plan(*result.plan_on_full, task));
+  const ValidationResult check = validate(task, *result.plan_on_full);
+  EXPECT_TRUE(check.valid);
+  EXPECT_EQ(result.cost, check.cost);
+  EXPECT_EQ(result.search_cost, check.cost);
+  EXPECT_GT(result.search.expansions, 0);
+  EXPECT_LE(result.validate_seconds, result.seconds);
+}
+
+TEST(Solve, RoughPlanThatFailsOnTheFullTaskIsKeptButNotValid) {
+  // Without its light box the corridor is free: the relaxed plan walks through the box's cell.
+  const LiftedTask task = maze(kLightCorridor);
+  const LiftedTask relaxed = relax_rules().apply(task);
+  SearchOptions options;
+  options.deadline = Deadline::in_seconds(20);
+  const SolveResult result = solve(relaxed, task, options);
+  ASSERT_EQ(result.status, SearchStatus::kSolved);
+  ASSERT_TRUE(result.plan.has_value());
+  EXPECT_FALSE(result.plan_on_full.has_value());
+  EXPECT_FALSE(result.invalid_reason.empty());
+  EXPECT_EQ(result.cost, 0);
+}
+
+TEST(Solve, UnsolvableAndOutOfTimeSayWhy) {
+  const LiftedTask task = maze(kLightCorridor);
+  // The robot and the goal cell alone: nothing connects them.
+  std::vector<ObjectId> few;
+  for (const char* name : {"r", "p9", "p14"}) {
+    if (auto id = task.find_object(name)) few.push_back(*id);
+  }
+  ASSERT_EQ(few.size(), 3u);
+  const LiftedTask cut = task.restrict(few);
+  SearchOptions options;
+  options.deadline = Deadline::in_seconds(20);
+  const SolveResult unsolvable = solve(cut, task, options);
+  EXPECT_EQ(unsolvable.status, SearchStatus::kUnsolvable);
+  EXPECT_FALSE(unsolvable.plan.has_value());
+  if (!unsolvable.grounded) {
+    EXPECT_EQ(unsolvable.grounding_status, GroundingStatus::kUnsolvable);
+    EXPECT_EQ(unsolvable.detail.rfind("grounding proved the task unsolvable: ", 0), 0u)
+        << unsolvable.detail;
+  }
+  options.deadline = Deadline::in_seconds(0);
+  const SolveResult late = solve(task, options);
+  EXPECT_EQ(late.status, SearchStatus::kTimeLimit);
+  EXPECT_FALSE(late.plan_on_full.has_value());
 }
 
 }  // namespace
