@@ -1,31 +1,51 @@
 cmake_minimum_required(VERSION 3.25)
-project(flax VERSION 0.1.0 LANGUAGES CXX)
+project(flax VERSION 0.1.0
+        DESCRIPTION "Fast task planning with neuro-symbolic relaxation"
+        LANGUAGES CXX)
+
+# Every path below is relative to this project, never to CMAKE_SOURCE_DIR, so that Flax builds
+# the same as the top-level project, under add_subdirectory() and under FetchContent.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release)
+  endif()
 endif()
 
+# Tests, micro-benchmarks, -Werror and install rules are for Flax's own build; a project that
+# embeds Flax gets the library and the command and needs neither GoogleTest nor Google Benchmark.
+option(FLAX_TESTS "Build the GoogleTest suites and register the ctest tests" ${PROJECT_IS_TOP_LEVEL})
+option(FLAX_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(FLAX_WERROR "Treat compiler warnings as errors" ${PROJECT_IS_TOP_LEVEL})
+option(FLAX_INSTALL "Generate the install rules and the CPack package" ${PROJECT_IS_TOP_LEVEL})
 option(FLAX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FLAX_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
-option(FLAX_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 
-add_compile_options(-Wall -Wextra -Werror)
+# Directory-scoped, so an embedding project's own targets keep their flags.
+add_compile_options(-Wall -Wextra)
+if(FLAX_WERROR)
+  add_compile_options(-Werror)
+endif()
+set(FLAX_SANITIZE_FLAGS -fsanitize=address,undefined)
 if(FLAX_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(${FLAX_SANITIZE_FLAGS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(${FLAX_SANITIZE_FLAGS})
 endif()
 
-set(FLAX_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The project's shared/ material")
+set(FLAX_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The project's shared/ material")
 
 if(FLAX_FUZZ)
   # libFuzzer target for the PDDL front-end only: it needs just src/pddl.
-  file(GLOB FLAX_PDDL_SOURCES CONFIGURE_DEPENDS src/pddl/*.cpp)
-  add_executable(pddl_fuzzer fuzz/pddl_fuzzer.cpp ${FLAX_PDDL_SOURCES})
-  target_include_directories(pddl_fuzzer PRIVATE include src)
+  file(GLOB FLAX_PDDL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/pddl/*.cpp)
+  add_executable(pddl_fuzzer ${PROJECT_SOURCE_DIR}/fuzz/pddl_fuzzer.cpp ${FLAX_PDDL_SOURCES})
+  target_include_directories(pddl_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/include
+                             ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(pddl_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
   target_link_options(pddl_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   return()
@@ -38,86 +58,159 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
 
-# The library, one static library per room of src/ (DESIGN.md: arrows point down the table).
-# A room with no sources yet is an interface library, so the graph stays the same as rooms fill.
+# The library: one static library flax_<room> per folder src/<room> (docs/modules.md; the
+# design's table of rooms). A room sees the public headers (include/flax/) and its own folder,
+# nothing else: its private include directory holds a single link, <room> -> src/<room>, so it
+# includes its own headers as "<room>/x.hpp" while "<other room>/x.hpp" does not compile; and
+# tests/layering checks that public headers are only included down the table.
+#
+#   flax_room(ROOM [INTERNAL] [USES room...] [LINKS target...] [HEADERS header...])
+#
+# USES are the rooms below it that ROOM may use (linked PUBLIC: the public headers include each
+# other down the table); LINKS third-party targets; HEADERS the public headers in include/flax/
+# that ROOM owns besides include/flax/ROOM.hpp. INTERNAL marks a room of shared primitives whose
+# headers the rooms above it include as "ROOM/x.hpp" (they are never installed). A room without
+# sources yet is an interface library, so the graph stays the same while rooms fill. All are
+# position-independent, so a shared module (the Python binding) can link them.
+set(FLAX_ROOMS "")
+set(FLAX_STATIC_ROOMS "")
+set(FLAX_INTERNAL_ROOMS "")
+set(FLAX_THIRD_PARTY "")
 function(flax_room room)
-  file(GLOB room_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${room}/*.cpp)
-  if(room_sources)
-    add_library(flax_${room} STATIC ${room_sources})
-    target_include_directories(flax_${room} PUBLIC ${CMAKE_SOURCE_DIR}/include
-                               PRIVATE ${CMAKE_SOURCE_DIR}/src)
-    target_link_libraries(flax_${room} PUBLIC ${ARGN})
-  else()
-    add_library(flax_${room} INTERFACE)
-    target_include_directories(flax_${room} INTERFACE ${CMAKE_SOURCE_DIR}/include)
-    target_link_libraries(flax_${room} INTERFACE ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "INTERNAL" "" "USES;LINKS;HEADERS")
+  set(target flax_${room})
+  set(uses "")
+  foreach(used IN LISTS arg_USES)
+    if(NOT TARGET flax_${used})
+      message(FATAL_ERROR "flax_room(${room}): room '${used}' must be declared before it")
+    endif()
+    list(APPEND uses flax_${used})
+  endforeach()
+  # The room's own folder, alone in an include directory of the build tree.
+  set(private_dir ${PROJECT_BINARY_DIR}/private_include/${room})
+  file(MAKE_DIRECTORY ${private_dir})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${room} ${private_dir}/${room} SYMBOLIC)
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${room}/*.cpp)
+  set(public_includes $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  if(arg_INTERNAL)
+    list(APPEND public_includes $<BUILD_INTERFACE:${private_dir}>)
+    set(FLAX_INTERNAL_ROOMS ${FLAX_INTERNAL_ROOMS} ${room} PARENT_SCOPE)
   endif()
+  if(sources)
+    add_library(${target} STATIC ${sources})
+    target_include_directories(${target} PUBLIC ${public_includes} PRIVATE ${private_dir})
+    target_compile_features(${target} PUBLIC cxx_std_20)
+    target_link_libraries(${target} PUBLIC ${uses} ${arg_LINKS})
+    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    set(FLAX_STATIC_ROOMS ${FLAX_STATIC_ROOMS} ${room} PARENT_SCOPE)
+  else()
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE ${public_includes})
+    target_compile_features(${target} INTERFACE cxx_std_20)
+    target_link_libraries(${target} INTERFACE ${uses} ${arg_LINKS})
+  endif()
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${room})
+  add_library(flax::${room} ALIAS ${target})
+
+  # The transitive closure of USES, for the layering check.
+  set(closure ${arg_USES})
+  foreach(used IN LISTS arg_USES)
+    list(APPEND closure ${FLAX_ROOM_USES_${used}})
+  endforeach()
+  list(REMOVE_DUPLICATES closure)
+  set(FLAX_ROOM_USES_${room} ${closure} PARENT_SCOPE)
+  set(FLAX_ROOM_HEADERS_${room} ${arg_HEADERS} PARENT_SCOPE)
+  set(FLAX_THIRD_PARTY ${FLAX_THIRD_PARTY} ${arg_LINKS} PARENT_SCOPE)
+  set(FLAX_ROOMS ${FLAX_ROOMS} ${room} PARENT_SCOPE)
 endfunction()
 
-flax_room(pddl fmt::fmt)
-flax_room(plan flax_pddl)
-flax_room(ground flax_pddl)
-flax_room(search flax_ground Threads::Threads)
-flax_room(learn flax_pddl Eigen3::Eigen nlohmann_json::nlohmann_json)
-flax_room(rules flax_pddl nlohmann_json::nlohmann_json)
-flax_room(mazenamo flax_pddl flax_plan PkgConfig::CAIRO nlohmann_json::nlohmann_json)
-flax_room(methods flax_search flax_plan flax_learn flax_rules flax_mazenamo)
-flax_room(bench flax_methods)
-# Only the data locator needs the source tree's path; keeping it off every other file's command
-# line lets a compiler cache share objects between checkouts.
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/methods/data_files.cpp PROPERTIES
-                            COMPILE_DEFINITIONS FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_library(flax_core INTERFACE)
-target_link_libraries(flax_core INTERFACE flax_bench flax_methods flax_mazenamo flax_rules
-                      flax_learn flax_search flax_ground flax_plan flax_pddl)
+# The dataset builder and the label generator still live in src/methods on some branches; until
+# they move to src/training (issue 16), methods needs MazeNamo's generator and the command
+# includes their private headers. Both exceptions vanish by themselves once the files have moved.
+set(FLAX_METHODS_HOLDS_TRAINING FALSE)
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/methods/dataset_builder.hpp)
+  set(FLAX_METHODS_HOLDS_TRAINING TRUE)
+endif()
 
-# The command: one file per subcommand.
-file(GLOB FLAX_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
-add_executable(flax ${FLAX_CLI_SOURCES})
-target_include_directories(flax PRIVATE src)
-target_link_libraries(flax PRIVATE flax_core)
+# Bottom to top; a room may use only rooms declared above it in this list. base: the primitives
+# several rooms share (state packing, bucket queue, id hash table, parallel-for).
+flax_room(base INTERNAL LINKS Threads::Threads)
+flax_room(pddl LINKS fmt::fmt HEADERS lifted_task.hpp errors.hpp names.hpp deadline.hpp)
+flax_room(ground USES pddl base HEADERS ground_task.hpp)
+flax_room(search USES ground base LINKS Threads::Threads)
+flax_room(plan USES pddl)
+flax_room(learn USES pddl LINKS Eigen3::Eigen nlohmann_json::nlohmann_json)
+flax_room(rules USES pddl LINKS nlohmann_json::nlohmann_json)
+flax_room(mazenamo USES pddl plan LINKS PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+if(FLAX_METHODS_HOLDS_TRAINING)
+  flax_room(methods USES search plan learn rules mazenamo)
+else()
+  flax_room(methods USES search plan learn rules)
+endif()
+flax_room(training USES methods learn mazenamo)
+flax_room(bench USES methods LINKS nlohmann_json::nlohmann_json)
 
-# Tests: one GoogleTest executable per folder of tests/.
-enable_testing()
-find_package(GTest REQUIRED)
-include(GoogleTest)
-file(GLOB FLAX_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*)
-foreach(dir ${FLAX_TEST_DIRS})
-  if(IS_DIRECTORY ${dir})
-    get_filename_component(room ${dir} NAME)
-    file(GLOB room_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
-    if(room_sources)
-      add_executable(test_${room} ${room_sources})
-      target_include_directories(test_${room} PRIVATE src tests)
-      # tests/<room> and tests/<room>_<topic> test the library of <room>; others link everything.
-      string(REGEX REPLACE "_.*" "" library_room ${room})
-      if(TARGET flax_${library_room})
-        target_link_libraries(test_${room} PRIVATE flax_${library_room} GTest::gtest GTest::gtest_main)
-      else()
-        target_link_libraries(test_${room} PRIVATE flax_core GTest::gtest GTest::gtest_main)
-      endif()
-      target_compile_definitions(test_${room} PRIVATE
-        FLAX_SHARED_DIR="${FLAX_SHARED_DIR}" FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-        FLAX_BINARY="$<TARGET_FILE:flax>")
-      if(room MATCHES "^cli")
-        add_dependencies(test_${room} flax)
-      endif()
-      gtest_discover_tests(test_${room} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    endif()
-  endif()
+# The data locator is the one file that knows where this build and its install live; keeping the
+# paths off every other file's command line lets a compiler cache share objects between checkouts.
+# The source tree is used only by programs inside this build tree (src/methods/data_files.cpp).
+set(FLAX_INSTALL_DATA_DIRS "${CMAKE_INSTALL_FULL_DATADIR}/flax/data")
+if(FLAX_INSTALL)
+  # A .deb installs under /usr whatever this tree's prefix is; a program linking the packaged
+  # library must find the packaged data too.
+  list(APPEND FLAX_INSTALL_DATA_DIRS "/usr/${CMAKE_INSTALL_DATADIR}/flax/data")
+  list(REMOVE_DUPLICATES FLAX_INSTALL_DATA_DIRS)
+endif()
+string(REPLACE ";" ":" flax_install_data_path "${FLAX_INSTALL_DATA_DIRS}")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/methods/data_files.cpp PROPERTIES
+  COMPILE_DEFINITIONS "FLAX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";FLAX_BUILD_DIR=\"${CMAKE_BINARY_DIR}\";FLAX_INSTALL_DATA_DIRS=\"${flax_install_data_path}\"")
+
+# flax::flax: every room, for programs that link Flax (exported under the same name).
+add_library(flax_library INTERFACE)
+list(REVERSE FLAX_ROOMS)
+foreach(room IN LISTS FLAX_ROOMS)
+  target_link_libraries(flax_library INTERFACE flax_${room})
 endforeach()
+list(REVERSE FLAX_ROOMS)
+if(FLAX_SANITIZE)
+  # Instrumented objects need the sanitizer runtimes in whatever program links them.
+  target_link_options(flax_library INTERFACE ${FLAX_SANITIZE_FLAGS})
+endif()
+set_target_properties(flax_library PROPERTIES EXPORT_NAME flax)
+add_library(flax::flax ALIAS flax_library)
 
-# Micro-benchmarks: one executable per file of bench/.
+# The command: one file per subcommand; it may use every room, but only through public headers.
+file(GLOB FLAX_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(flax ${FLAX_CLI_SOURCES})
+set(cli_dir ${PROJECT_BINARY_DIR}/private_include/cli)
+file(MAKE_DIRECTORY ${cli_dir})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/cli ${cli_dir}/cli SYMBOLIC)
+target_include_directories(flax PRIVATE ${cli_dir})
+set(FLAX_LAYERING_EXCEPTIONS "")
+if(FLAX_METHODS_HOLDS_TRAINING)
+  target_include_directories(flax PRIVATE ${PROJECT_BINARY_DIR}/private_include/methods)
+  set(FLAX_LAYERING_EXCEPTIONS "cli methods/dataset_builder.hpp" "cli methods/labels.hpp")
+endif()
+target_link_libraries(flax PRIVATE flax::flax)
+
+if(FLAX_INSTALL)
+  include(cmake/FlaxInstall.cmake)
+endif()
+
+if(FLAX_TESTS)
+  include(cmake/FlaxTests.cmake)
+endif()
+
+# Micro-benchmarks: one executable per file of bench/ (white-box: they see src/).
 if(FLAX_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  file(GLOB FLAX_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  file(GLOB FLAX_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
   foreach(src ${FLAX_BENCH_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(bench_${name} ${src})
-    target_include_directories(bench_${name} PRIVATE src)
-    target_link_libraries(bench_${name} PRIVATE flax_core benchmark::benchmark)
+    target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(bench_${name} PRIVATE flax::flax benchmark::benchmark)
     target_compile_definitions(bench_${name} PRIVATE
-      FLAX_SHARED_DIR="${FLAX_SHARED_DIR}" FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+      FLAX_SHARED_DIR="${FLAX_SHARED_DIR}" FLAX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
 endif()

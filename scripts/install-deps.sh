@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(build-essential g++ cmake ninja-build clang libclang-rt-14-dev
           libgtest-dev libgmock-dev libbenchmark-dev
           libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev libcairo2-dev pkg-config
-          chromium)  # chromium: tests/cli_mazenamo opens the HTML plan player headless
+          chromium   # tests/cli_mazenamo opens the HTML plan player headless
+          dpkg-dev file)  # cpack -G DEB: dpkg-shlibdeps computes Depends, file finds the binaries
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

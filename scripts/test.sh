@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: a -Werror Release build and its tests, a short libFuzzer run on the PDDL
-# parser, then every test again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# The whole test suite: a -Werror Release build and its tests, the Debian package installed and
+# tried (scripts/test-deb.sh), a short libFuzzer run on the PDDL parser, then every test again
+# under AddressSanitizer + UndefinedBehaviorSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -10,6 +11,9 @@ echo "== release build and tests"
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build/release -j "$jobs"
 ctest --test-dir build/release -j "$jobs" --output-on-failure --timeout 600
+
+echo "== Debian package: build, install, plan with the installed model, remove"
+bash scripts/test-deb.sh build/release
 
 echo "== fuzzing the PDDL parser (clang, libFuzzer)"
 CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DFLAX_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null

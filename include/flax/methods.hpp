@@ -115,8 +115,9 @@ struct AttemptResult {
 AttemptResult plan_attempt(const LiftedTask& subtask, const LiftedTask* full,
                            const SearchOptions& search, const Deadline& deadline);
 
-// Where Flax's shipped data lives: $FLAX_DATA_DIR, else the source tree's data/ (compiled in),
-// else <executable>/../share/flax/data. Returns the full path of `relative` if it exists there.
+// Where Flax's shipped data lives, first match wins (docs/install.md): $FLAX_DATA_DIR; the source
+// tree's data/ for programs running from the build tree; <program>/../share/flax/data; the
+// install prefix's share/flax/data (compiled in). Returns the full path of `relative` if found.
 std::optional<std::string> find_data_file(const std::string& relative);
 
 // The shipped defaults for a domain name ("mazenamo" -> data/models/mazenamo.json, and
