@@ -194,11 +194,11 @@ endif()
 target_link_libraries(flax PRIVATE flax::flax)
 
 if(FLAX_INSTALL)
-  include(cmake/FlaxInstall.cmake)
+  include(${PROJECT_SOURCE_DIR}/cmake/FlaxInstall.cmake)
 endif()
 
 if(FLAX_TESTS)
-  include(cmake/FlaxTests.cmake)
+  include(${PROJECT_SOURCE_DIR}/cmake/FlaxTests.cmake)
 endif()
 
 # Micro-benchmarks: one executable per file of bench/ (white-box: they see src/).

@@ -87,6 +87,7 @@ install(FILES ${PROJECT_BINARY_DIR}/flax.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/
 set(FLAX_PACKAGE_MAINTAINER
     "Flax maintainers <maintainers@users.noreply.flax.example>"
     CACHE STRING "The Maintainer field of the Debian package")
+set(CPACK_VERBATIM_VARIABLES ON)  # the description quotes the paper's title
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME flax)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})

@@ -74,7 +74,7 @@ echo '{"format": "not a model"}' | "${sudo_cmd[@]}" tee "$model" > /dev/null
 broken=0
 (cd "$work" && /usr/bin/flax plan "$domain" "$problem" > /dev/null 2> broken.err) || broken=$?
 "${sudo_cmd[@]}" cp "$work/model.json" "$model"
-[ "$broken" -ne 0 ] && grep -q "$model" "$work/broken.err" ||
+[ "$broken" -eq 33 ] && grep -qF "$model" "$work/broken.err" ||
   { cat "$work/broken.err" >&2; fail "/usr/bin/flax did not plan with the installed model"; }
 
 echo "== a program built against the installed package (find_package(Flax), no FLAX_DATA_DIR)"
@@ -85,7 +85,7 @@ cmake -S "$source_dir/tests/package/consumer" -B "$work/consumer" -G "$generator
   { cat "$work/consumer.log" >&2; fail "the consumer did not build against /usr"; }
 "$work/consumer/flax_consumer" "$domain" "$problem" > "$work/consumer.out" ||
   { cat "$work/consumer.out" >&2; fail "the consumer failed"; }
-grep -qx "data $model" "$work/consumer.out" && grep -qE '^plan [1-9][0-9]* cost [1-9][0-9]* valid$' \
+grep -qxF "data $model" "$work/consumer.out" && grep -qE '^plan [1-9][0-9]* cost [1-9][0-9]* valid$' \
   "$work/consumer.out" || { cat "$work/consumer.out" >&2; fail "the consumer did not plan with $model"; }
 cat "$work/consumer.out"
 

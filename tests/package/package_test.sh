@@ -70,16 +70,16 @@ run_logged "$work/validate.log" "$prefix/bin/flax" validate "$domain" "$problem"
 model=$data/models/mazenamo.json
 cp "$model" "$work/model.json"
 echo '{"format": "not a model"}' > "$model"
-if (cd "$work" && "$prefix/bin/flax" plan "$domain" "$problem" > /dev/null 2> broken.err); then
-  fail "the installed flax planned with a broken installed model: it read another model"
-fi
-grep -q "$model" "$work/broken.err" ||
-  { cat "$work/broken.err" >&2; fail "the installed flax did not name the installed model"; }
+status=0
+(cd "$work" && "$prefix/bin/flax" plan "$domain" "$problem" > /dev/null 2> broken.err) || status=$?
+# 33: bad input, the broken model named in the message.
+[ "$status" -eq 33 ] && grep -qF "$model" "$work/broken.err" ||
+  { cat "$work/broken.err" >&2; fail "the installed flax (exit $status) did not plan with $model"; }
 cp "$work/model.json" "$model"
 
 # check_consumer OUTPUT: the consumer's report of a validated plan with the installed model.
 check_consumer() {
-  grep -qx "data $model" "$1" || { cat "$1" >&2; fail "the consumer did not use $model"; }
+  grep -qxF "data $model" "$1" || { cat "$1" >&2; fail "the consumer did not use $model"; }
   grep -qE '^plan [1-9][0-9]* cost [1-9][0-9]* valid$' "$1" ||
     { cat "$1" >&2; fail "the consumer printed no validated plan"; }
 }
