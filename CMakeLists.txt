@@ -211,6 +211,7 @@ if(FLAX_BENCHMARKS)
     target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(bench_${name} PRIVATE flax::flax benchmark::benchmark)
     target_compile_definitions(bench_${name} PRIVATE
-      FLAX_SHARED_DIR="${FLAX_SHARED_DIR}" FLAX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+      FLAX_SHARED_DIR="${FLAX_SHARED_DIR}" FLAX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      FLAX_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   endforeach()
 endif()

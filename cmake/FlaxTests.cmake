@@ -21,9 +21,10 @@ foreach(dir ${FLAX_TEST_DIRS})
       else()
         target_link_libraries(test_${room} PRIVATE flax::flax GTest::gtest GTest::gtest_main)
       endif()
+      # tests/data is in the repository; ../shared may be absent (tests/test_data.hpp).
       target_compile_definitions(test_${room} PRIVATE
         FLAX_SHARED_DIR="${FLAX_SHARED_DIR}" FLAX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-        FLAX_BINARY="$<TARGET_FILE:flax>")
+        FLAX_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" FLAX_BINARY="$<TARGET_FILE:flax>")
       if(room MATCHES "^cli")
         add_dependencies(test_${room} flax)
       endif()
