@@ -62,13 +62,14 @@ flax_room(learn flax_pddl Eigen3::Eigen nlohmann_json::nlohmann_json)
 flax_room(rules flax_pddl nlohmann_json::nlohmann_json)
 flax_room(mazenamo flax_pddl flax_plan PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 flax_room(methods flax_search flax_plan flax_learn flax_rules flax_mazenamo)
+flax_room(scene flax_methods flax_plan flax_pddl flax_mazenamo PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 flax_room(bench flax_methods)
 # Only the data locator needs the source tree's path; keeping it off every other file's command
 # line lets a compiler cache share objects between checkouts.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/methods/data_files.cpp PROPERTIES
                             COMPILE_DEFINITIONS FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_library(flax_core INTERFACE)
-target_link_libraries(flax_core INTERFACE flax_bench flax_methods flax_mazenamo flax_rules
+target_link_libraries(flax_core INTERFACE flax_bench flax_scene flax_methods flax_mazenamo flax_rules
                       flax_learn flax_search flax_ground flax_plan flax_pddl)
 
 # The command: one file per subcommand.

@@ -17,6 +17,7 @@
 #include "flax/errors.hpp"
 #include "flax/mazenamo.hpp"
 #include "flax/plan.hpp"
+#include "flax/scene.hpp"
 
 namespace flax::cli {
 namespace {
@@ -84,6 +85,11 @@ std::vector<std::pair<std::string, mazenamo::ObjectSet>> read_sets(const std::st
 int run_render(const RenderArgs& args) {
   if (args.out.empty() && args.frames.empty()) {
     throw FlaxError(ExitCode::kUsage, "nothing to do: give --out FILE and/or --frames DIR");
+  }
+  // A robot scene (docs/scene.md) has its own pictures; its --plan is a skill file.
+  if (scene::is_scene_file(args.task)) {
+    scene::render_scene_file(args.task, args.plan, args.out, args.cell);
+    return 0;
   }
   LiftedTask task = mazenamo::load_task_or_map(args.task, args.domain);
   std::vector<mazenamo::Map> states;
