@@ -304,15 +304,18 @@ TEST(SceneAbstraction, SteppingStonesOverlapNothingStayInsideAndTouchACircle) {
     ++stones;
     EXPECT_GE(p.at.x, scene.bounds_min.x + r - 1e-6);
     EXPECT_LE(p.at.y, scene.bounds_max.y - r + 1e-6);
-    double nearest = 1e300;
-    for (size_t j = 0; j < i; ++j) {
-      nearest = std::min(nearest, std::hypot(p.at.x - a.positions[j].at.x, p.at.y - a.positions[j].at.y));
-    }
-    for (size_t j = i + 1; j < a.positions.size(); ++j) {
-      EXPECT_GE(std::hypot(p.at.x - a.positions[j].at.x, p.at.y - a.positions[j].at.y), 2 * r - 1e-5);
+    double touch = 1e300;  // how far from touching the nearest-to-touching earlier circle is
+    for (size_t j = 0; j < a.positions.size(); ++j) {
+      if (j == i) continue;
+      const double d = std::hypot(p.at.x - a.positions[j].at.x, p.at.y - a.positions[j].at.y);
+      // 2r from every other robot circle; obstacles' positions may be a little nearer, as the
+      // obstacle itself is kept clear by its rectangle (below).
+      const bool obstacle = a.positions[j].kind == PositionKind::kObstacle;
+      EXPECT_GE(d, (obstacle ? 1.8 : 2.0) * r - 1e-5);
+      if (j < i) touch = std::min(touch, std::abs(d - 2 * r));
     }
     // It touched a circle placed before it.
-    EXPECT_NEAR(nearest, 2 * r, 1e-5);
+    EXPECT_LT(touch, 1e-5);
     for (const FixedObstacle& f : scene.fixed) EXPECT_GE(distance_to_rect(p.at, f.rect), r - 1e-5) << f.id;
     for (const MovableObstacle& m : scene.movable) {
       EXPECT_GE(distance_to_rect(p.at, m.rect), r - 1e-5) << m.id;
