@@ -41,6 +41,7 @@ inline constexpr int kSkillsFormatVersion = 1;
 inline constexpr double kReach = 2.1;
 inline constexpr double kLongReach = 2.2;
 inline constexpr double kLongConeDegrees = 20.0;
+inline constexpr int kMaxUnitsPerSide = 200;  // larger workspaces are refused
 
 struct Vec2 {
   double x = 0, y = 0;

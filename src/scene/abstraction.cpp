@@ -45,8 +45,13 @@ class Grid {
     ny_ = std::max(1, static_cast<int>(std::ceil((hi.y - lo.y) / cell)) + 1);
     buckets_.resize(static_cast<size_t>(nx_) * ny_);
   }
-  int cx(double x) const { return std::clamp(static_cast<int>((x - lo_.x) / cell_), 0, nx_ - 1); }
-  int cy(double y) const { return std::clamp(static_cast<int>((y - lo_.y) / cell_), 0, ny_ - 1); }
+  // Clamped as doubles first: a far-away query must not overflow the cast.
+  int cx(double x) const {
+    return static_cast<int>(std::clamp((x - lo_.x) / cell_, 0.0, nx_ - 1.0));
+  }
+  int cy(double y) const {
+    return static_cast<int>(std::clamp((y - lo_.y) / cell_, 0.0, ny_ - 1.0));
+  }
   void add(Vec2 p, int id) { buckets_[cy(p.y) * nx_ + cx(p.x)].push_back(id); }
   void add_box(Vec2 lo, Vec2 hi, int id) {
     for (int y = cy(lo.y); y <= cy(hi.y); ++y) {
@@ -212,7 +217,8 @@ Abstraction abstract_scene(const Scene& scene, uint64_t seed) {
     // fixed obstacle (else one merely outside them).
     const Vec2 c{(goal.region_min.x + goal.region_max.x) / 2,
                  (goal.region_min.y + goal.region_max.y) / 2};
-    const double step = scene.unit / 8;
+    const double step = std::max({scene.unit / 8, (goal.region_max.x - goal.region_min.x) / 256,
+                                  (goal.region_max.y - goal.region_min.y) / 256});
     std::vector<Vec2> lattice;
     const int nx = static_cast<int>((goal.region_max.x - goal.region_min.x) / (2 * step));
     const int ny = static_cast<int>((goal.region_max.y - goal.region_min.y) / (2 * step));

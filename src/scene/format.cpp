@@ -290,6 +290,12 @@ Scene parse_scene(std::string_view text, const std::string& file) {
       scene.bounds_max.y - scene.bounds_min.y < scene.unit) {
     reader.fail("$.bounds", "expected max - min to be at least one unit on both axes");
   }
+  // The abstraction makes O(area / unit^2) positions: keep it to what a planner can take.
+  if ((scene.bounds_max.x - scene.bounds_min.x) / scene.unit > kMaxUnitsPerSide ||
+      (scene.bounds_max.y - scene.bounds_min.y) / scene.unit > kMaxUnitsPerSide) {
+    reader.fail("$.bounds", "the workspace spans more than " + std::to_string(kMaxUnitsPerSide) +
+                                " units on a side");
+  }
   std::map<std::string, std::string> seen;  // id -> path
   auto take_id = [&](const json& item, const std::string& path) {
     std::string id = reader.string_at(item, "id", path);

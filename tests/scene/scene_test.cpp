@@ -364,6 +364,8 @@ TEST(SceneFormat, EachKindOfFaultNamesItsJsonPathAndReason) {
       {"unit a string", [](auto& d) { d["unit"] = "1m"; }, "$.unit", "expected a number"},
       {"unknown field", [](auto& d) { d["obstacles"] = 1; }, "$.obstacles", "unknown field"},
       {"bounds inverted", [](auto& d) { d["bounds"]["max"] = {0, 0}; }, "$.bounds", "at least one unit"},
+      {"workspace too large", [](auto& d) { d["bounds"]["max"] = {1e9, 3}; }, "$.bounds",
+       "more than 200 units"},
       {"point of three", [](auto& d) { d["bounds"]["min"] = {0, 0, 0}; }, "$.bounds.min", "[x, y]"},
       {"fixed not a list", [](auto& d) { d["fixed"] = 3; }, "$.fixed", "expected an array"},
       {"zero size", [](auto& d) { d["fixed"][0]["size"] = {0, 1}; }, "$.fixed[0].size", "positive"},
