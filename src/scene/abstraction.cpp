@@ -10,8 +10,9 @@
 // front starts from them and fills the aisles in step with them; snug points first make touching
 // pairs many, so the adjacency graph is connected wherever the free space is. The reference's
 // unseeded random ring sampling leaves trees grown from different circles that rarely come within
-// reach of each other (on 30 generated 12x12 warehouses: 23 solvable abstractions out of 30 with
-// random order and 2r from boxes, 30 out of 30 as here; pure, 5 s, one packing each).
+// reach of each other. (On 30 generated 12x12 warehouses, pure, 5 s, one packing each: with stones
+// kept 2r from boxes' positions 23 were solved and 6 abstractions proven unsolvable; with
+// kObstacleGap, 30 solved.)
 #include <algorithm>
 #include <cctype>
 #include <chrono>
