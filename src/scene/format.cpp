@@ -385,24 +385,25 @@ Scene load_scene(const std::string& path) { return parse_scene(read_file(path), 
 bool is_scene_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
-  std::string head(4096, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(in.gcount()));
-  size_t start = head.find_first_not_of(" \t\r\n");
-  if (start == std::string::npos || head[start] != '{') return false;
-  // The format tag, wherever the writer put it among the first keys.
-  return head.find("\"flax-scene\"") != std::string::npos;
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string all = text.str();
+  size_t start = all.find_first_not_of(" \t\r\n");
+  if (start == std::string::npos || all[start] != '{') return false;
+  // The format tag anywhere: a broken scene still goes to the scene reader, whose error names
+  // the JSON path, rather than to the MazeNamo map reader.
+  return all.find("\"flax-scene\"") != std::string::npos;
 }
 
 std::string scene_to_json(const Scene& scene) {
-  json doc;
+  nlohmann::ordered_json doc;  // the format tag first, as people write it
   doc["format"] = "flax-scene";
   doc["version"] = kSceneFormatVersion;
   if (!scene.name.empty()) doc["name"] = scene.name;
   doc["unit"] = scene.unit;
   doc["bounds"] = {{"min", {scene.bounds_min.x, scene.bounds_min.y}},
                    {"max", {scene.bounds_max.x, scene.bounds_max.y}}};
-  doc["fixed"] = json::array();
+  doc["fixed"] = nlohmann::ordered_json::array();
   for (const FixedObstacle& f : scene.fixed) {
     doc["fixed"].push_back({{"id", f.id},
                             {"kind", f.kind == FixedKind::kRack ? "rack" : "wall"},
@@ -410,9 +411,9 @@ std::string scene_to_json(const Scene& scene) {
                             {"size", {f.rect.size.x, f.rect.size.y}},
                             {"yaw", f.rect.yaw}});
   }
-  doc["movable"] = json::array();
+  doc["movable"] = nlohmann::ordered_json::array();
   for (const MovableObstacle& m : scene.movable) {
-    json item = {{"id", m.id},
+    nlohmann::ordered_json item = {{"id", m.id},
                  {"class", m.box_class == BoxClass::kLight ? "light" : "heavy"},
                  {"center", {m.rect.center.x, m.rect.center.y}},
                  {"size", {m.rect.size.x, m.rect.size.y}},

@@ -163,6 +163,15 @@ TEST_F(FlaxScene, GenerateWritesSeededWarehousesAndABenchSuite) {
   }
   EXPECT_TRUE(fs::exists(path("a/domain.pddl")));
   EXPECT_NE(slurp(path("a/scene_0000.json")), slurp(path("a/scene_0001.json")));
+  // The largest size, drawn by `flax render` (a long file: the format tag is found anyway).
+  ASSERT_EQ(flax("scene generate --size 30 --count 1 --seed 3 --out " + quote(path("big")) +
+                 " --quiet"),
+            0);
+  ASSERT_EQ(flax("render " + quote(path("big/scene_0000.json")) + " --out " +
+                 quote(path("big.png")) + " --cell 12"),
+            0)
+      << err_;
+  EXPECT_TRUE(fs::exists(path("big.png")));
   EXPECT_EQ(flax("scene generate --size 40 --count 1 --seed 1 --out " + quote(path("c"))), 2);
   EXPECT_NE(err_.find("outside 10 .. 30"), std::string::npos) << err_;
 }

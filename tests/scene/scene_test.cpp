@@ -142,6 +142,30 @@ TEST(SceneAbstraction, ARackSpansOnePositionPerUnitAlongItsLength) {
   EXPECT_EQ(diag, 1);
 }
 
+TEST(SceneAbstraction, GoalRegionsAndGoalsUnderABox) {
+  // A region whose centre lies in a rack: the goal is the clear point of the region nearest it.
+  nlohmann::json doc = corridor(8);
+  doc["goal"] = {{"region", {{"min", {5, 1}}, {"max", {7, 3}}}}};
+  Scene scene = parse(doc);
+  Abstraction a = abstract_scene(scene, 0);
+  const Vec2 g = a.positions[a.goal_position].at;
+  EXPECT_EQ(a.positions[a.goal_position].kind, PositionKind::kGoal);
+  EXPECT_GE(g.x, 5);
+  EXPECT_LE(g.x, 7);
+  EXPECT_NEAR(g.y, 1.5, 1e-9);  // the only row of the region a robot's circle fits in
+  // A goal point under a box: the robot must stand where the box is.
+  nlohmann::json boxed = corridor(8);
+  boxed["movable"] = {{{"id", "carton"}, {"class", "light"}, {"center", {6.5, 1.5}},
+                       {"size", {0.6, 0.6}}}};
+  boxed["goal"]["point"] = {6.6, 1.4};
+  Abstraction b = abstract_scene(parse(boxed), 0);
+  EXPECT_EQ(b.positions[b.goal_position].obstacle, "carton");
+  ScenePlanResult result = plan(parse(boxed));
+  ASSERT_EQ(result.exit_code, ExitCode::kPlanFound) << result.message;
+  EXPECT_TRUE(find_skill(result.skills, "pick_up", "carton") ||
+              find_skill(result.skills, "push", "carton"));
+}
+
 TEST(ScenePlan, AGoalBehindAWallIsReachedOnlyThroughSteppingStones) {
   nlohmann::json doc = nlohmann::json::parse(R"({
     "format": "flax-scene", "version": 1, "name": "room", "unit": 1.0,
