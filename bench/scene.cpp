@@ -1,8 +1,8 @@
 // Scene abstraction: a 30x30-unit warehouse with 200 obstacles (walls, racks and boxes) to a
 // MazeNamo problem, packing and adjacency and PDDL text included. Target: under 50 ms.
-#include <benchmark/benchmark.h>
-
 #include "flax/scene.hpp"
+
+#include <benchmark/benchmark.h>
 
 namespace {
 

@@ -84,7 +84,7 @@ struct Robot {
 
 struct Goal {
   bool is_region = false;
-  Vec2 point;            // is_region == false
+  Vec2 point;  // is_region == false
   Vec2 region_min, region_max;
 };
 
@@ -130,9 +130,9 @@ struct ObstacleSymbol {
   std::string scene_id;  // the fixed or movable obstacle it stands for
   bool movable = false;
   BoxClass box_class = BoxClass::kLight;  // movable only
-  int position = 0;       // where it stands
+  int position = 0;                       // where it stands
   int part = 0, parts = 1;  // a fixed obstacle spanning several positions: which one of how many
-  std::string on;         // symbol name of the obstacle it stands on, or empty
+  std::string on;           // symbol name of the obstacle it stands on, or empty
 };
 
 struct Abstraction {
@@ -162,10 +162,10 @@ std::optional<Direction> neighbour_direction(Vec2 from, Vec2 to, double radius);
 // ---- Skills and planning ---------------------------------------------------------------------
 
 struct Skill {
-  std::string skill;   // turn, move, push, pick_up, place
-  std::string action;  // the symbolic step it came from, "(moveforwardwhenup r p3 p7)"
-  std::string turn;    // turn: "left" or "right"
-  std::string object;  // push, pick_up, place: the scene id of the box
+  std::string skill;        // turn, move, push, pick_up, place
+  std::string action;       // the symbolic step it came from, "(moveforwardwhenup r p3 p7)"
+  std::string turn;         // turn: "left" or "right"
+  std::string object;       // push, pick_up, place: the scene id of the box
   std::string from_object;  // pick_up from an obstacle / place on one: its scene id; else empty
   // Metric targets by role (docs/scene.md): move from/to; push robot/object/target; pick_up
   // from/at; place target/at.
@@ -220,9 +220,9 @@ std::string skills_json(const Scene& scene, const std::string& scene_file,
 // ---- Generator ---------------------------------------------------------------------------------
 
 struct SceneGeneratorOptions {
-  int size = 10;          // the floor is size x size units, 10 .. 30
+  int size = 10;  // the floor is size x size units, 10 .. 30
   double unit = 1.0;
-  int boxes = -1;         // movable boxes; -1: about one per 8 aisle cells
+  int boxes = -1;  // movable boxes; -1: about one per 8 aisle cells
 };
 // A warehouse: border walls, rows of racks with aisles and cross-aisles, light and heavy boxes
 // (some light ones stacked on heavy ones) in the aisles, the robot and the goal on free cells.
@@ -251,7 +251,7 @@ inline constexpr uint32_t kHeavy = 0x2055c8;
 inline constexpr uint32_t kRobot = 0xe02020;
 inline constexpr uint32_t kGoal = 0x20a040;
 inline constexpr uint32_t kEdge = 0x9aa8b8;
-inline constexpr uint32_t kStone = 0x009a9a;          // stepping stones: teal rings
+inline constexpr uint32_t kStone = 0x009a9a;             // stepping stones: teal rings
 inline constexpr uint32_t kObstaclePosition = 0x111111;  // obstacle positions: black dots
 inline constexpr uint32_t kPath = 0xd81b60;
 }  // namespace colors
@@ -290,6 +290,5 @@ std::string render_scene_html(const Scene& scene, const std::string& skills_file
 // player (.html) of a scene file, `pixels_per_unit` pixels per scene unit.
 void render_scene_file(const std::string& scene_path, const std::string& skills_path,
                        const std::string& out_path, double pixels_per_unit);
-
 
 }  // namespace flax::scene

@@ -8,6 +8,8 @@
 //
 // Exit codes: 0 done; plan: 11 every packing tried proven unsolvable, 12 stopped without proof,
 // 22 memory, 23 time; 33 a malformed or non-abstractable scene (the JSON path and the reason).
+#include "flax/scene.hpp"
+
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -18,7 +20,6 @@
 #include "cli/command.hpp"
 #include "flax/errors.hpp"
 #include "flax/mazenamo.hpp"
-#include "flax/scene.hpp"
 
 namespace flax::cli {
 namespace {
@@ -69,7 +70,8 @@ int run_plan(PlanArgs& args) {
   // The last abstraction is written either way: it is what a failure is about.
   if (result.abstraction) {
     if (!args.task_out.empty()) write_file(args.task_out, result.abstraction->problem_pddl);
-    if (!args.mapping.empty()) write_file(args.mapping, scene::mapping_json(s, *result.abstraction));
+    if (!args.mapping.empty())
+      write_file(args.mapping, scene::mapping_json(s, *result.abstraction));
   }
   if (result.exit_code != ExitCode::kPlanFound) {
     throw FlaxError(result.exit_code, "flax scene plan: " + args.scene + ": " + result.message);
@@ -77,8 +79,9 @@ int run_plan(PlanArgs& args) {
   write_file(args.out, scene::skills_json(s, args.scene, result));
   if (!args.plan_file.empty()) write_file(args.plan_file, result.plan_text);
   if (!args.quiet) {
-    fmt::print(stderr, "{} skills from a {}-step plan ({}, packing seed {}, {} packing{}) in "
-                       "{:.2f} s\n",
+    fmt::print(stderr,
+               "{} skills from a {}-step plan ({}, packing seed {}, {} packing{}) in "
+               "{:.2f} s\n",
                result.skills.size(), result.plan->steps.size(), result.method,
                result.abstraction->seed, result.attempts.size(),
                result.attempts.size() == 1 ? "" : "s", result.seconds);
@@ -97,8 +100,8 @@ struct GenerateArgs {
 
 int run_generate(const GenerateArgs& args) {
   std::filesystem::create_directories(args.out);
-  if (args.pddl) write_file((std::filesystem::path(args.out) / "domain.pddl").string(),
-                            mazenamo::domain_pddl());
+  if (args.pddl)
+    write_file((std::filesystem::path(args.out) / "domain.pddl").string(), mazenamo::domain_pddl());
   for (int i = 0; i < args.count; ++i) {
     const uint64_t seed = mazenamo::maze_seed(args.seed, static_cast<uint64_t>(i));
     scene::Scene s = scene::generate_scene(args.options, seed);
@@ -136,14 +139,17 @@ std::function<int()> setup(CLI::App& app) {
       "plan", "abstract, plan (flax with the shipped MazeNamo model), validate, export skills");
   plan_app->add_option("scene", plan->scene, "scene file (docs/scene.md)")->required();
   plan_app->add_option("--out", plan->out, "skill file to write (JSON)")->required();
-  plan_app->add_option("--time-limit", plan->options.time_limit,
-                       "seconds for the whole call, all packings together")
+  plan_app
+      ->add_option("--time-limit", plan->options.time_limit,
+                   "seconds for the whole call, all packings together")
       ->check(CLI::PositiveNumber);
-  plan_app->add_option("--seed", plan->options.seed,
-                       "seed of the first packing; packing k uses seed + k")
+  plan_app
+      ->add_option("--seed", plan->options.seed,
+                   "seed of the first packing; packing k uses seed + k")
       ->default_val(0);
-  plan_app->add_option("--max-packings", plan->options.max_packings,
-                       "packings to try when one has no plan")
+  plan_app
+      ->add_option("--max-packings", plan->options.max_packings,
+                   "packings to try when one has no plan")
       ->default_val(3)
       ->check(CLI::PositiveNumber);
   plan_app->add_option("--method", plan->options.method,
@@ -152,8 +158,9 @@ std::function<int()> setup(CLI::App& app) {
   plan_app->add_option("--task-out", plan->task_out, "also write the last packing's PDDL problem");
   plan_app->add_option("--mapping", plan->mapping, "also write the last packing's mapping");
   plan_app->add_flag("-q,--quiet", plan->quiet, "no progress on stderr");
-  plan_app->footer("Exit codes: 0 skills written, 11 every packing proven unsolvable, 12 stopped "
-                   "without proof, 22 out of memory, 23 out of time, 33 bad scene.");
+  plan_app->footer(
+      "Exit codes: 0 skills written, 11 every packing proven unsolvable, 12 stopped "
+      "without proof, 22 out of memory, 23 out of time, 33 bad scene.");
 
   auto generate = std::make_shared<GenerateArgs>();
   CLI::App* gen_app =

@@ -87,20 +87,28 @@ double dist(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 const char* direction_predicate(Direction d) {
   switch (d) {
-    case Direction::kUp: return "upTo";
-    case Direction::kRight: return "rightTo";
-    case Direction::kDown: return "downTo";
-    case Direction::kLeft: return "leftTo";
+    case Direction::kUp:
+      return "upTo";
+    case Direction::kRight:
+      return "rightTo";
+    case Direction::kDown:
+      return "downTo";
+    case Direction::kLeft:
+      return "leftTo";
   }
   return "upTo";
 }
 
 const char* heading_predicate(Direction d) {
   switch (d) {
-    case Direction::kUp: return "dirIsUp";
-    case Direction::kRight: return "dirIsRight";
-    case Direction::kDown: return "dirIsDown";
-    case Direction::kLeft: return "dirIsLeft";
+    case Direction::kUp:
+      return "dirIsUp";
+    case Direction::kRight:
+      return "dirIsRight";
+    case Direction::kDown:
+      return "dirIsDown";
+    case Direction::kLeft:
+      return "dirIsLeft";
   }
   return "dirIsUp";
 }
@@ -126,7 +134,8 @@ Abstraction abstract_scene(const Scene& scene, uint64_t seed) {
 
   // Obstacle positions: one per unit along a fixed obstacle's longer side, one per box.
   std::map<std::string, int> fixed_index, movable_index;
-  for (size_t i = 0; i < scene.fixed.size(); ++i) fixed_index[scene.fixed[i].id] = static_cast<int>(i);
+  for (size_t i = 0; i < scene.fixed.size(); ++i)
+    fixed_index[scene.fixed[i].id] = static_cast<int>(i);
   for (size_t i = 0; i < scene.movable.size(); ++i) {
     movable_index[scene.movable[i].id] = static_cast<int>(i);
   }
@@ -182,8 +191,8 @@ Abstraction abstract_scene(const Scene& scene, uint64_t seed) {
       sym.box_class = m.box_class;
       if (m.on.empty()) {
         Vec2 lo = m.rect.aabb_min(), hi = m.rect.aabb_max();
-        sym.position = add_position({(lo.x + hi.x) / 2, (lo.y + hi.y) / 2},
-                                    PositionKind::kObstacle, m.id);
+        sym.position =
+            add_position({(lo.x + hi.x) / 2, (lo.y + hi.y) / 2}, PositionKind::kObstacle, m.id);
       } else if (auto it = movable_index.find(m.on); it != movable_index.end()) {
         const ObstacleSymbol& base = a.obstacles[movable_symbol[it->second]];
         sym.position = base.position;
@@ -231,7 +240,8 @@ Abstraction abstract_scene(const Scene& scene, uint64_t seed) {
     std::optional<Vec2> clear, outside;
     for (Vec2 p : lattice) {
       double nearest = 1e300;
-      for (const FixedObstacle& f : scene.fixed) nearest = std::min(nearest, distance_to_rect(p, f.rect));
+      for (const FixedObstacle& f : scene.fixed)
+        nearest = std::min(nearest, distance_to_rect(p, f.rect));
       if (!clear && nearest >= r - eps) clear = p;
       if (!outside && nearest > eps) outside = p;
       if (clear) break;
@@ -253,7 +263,8 @@ Abstraction abstract_scene(const Scene& scene, uint64_t seed) {
   // Spatial indices: circles by centre, obstacles (fixed and movable) by their boxes.
   const double cell = kLongReach * r;
   Grid circles(scene.bounds_min, scene.bounds_max, cell);
-  for (size_t i = 0; i < a.positions.size(); ++i) circles.add(a.positions[i].at, static_cast<int>(i));
+  for (size_t i = 0; i < a.positions.size(); ++i)
+    circles.add(a.positions[i].at, static_cast<int>(i));
   std::vector<Rect> solid;  // fixed then movable
   for (const FixedObstacle& f : scene.fixed) solid.push_back(f.rect);
   for (const MovableObstacle& m : scene.movable) solid.push_back(m.rect);
@@ -270,7 +281,8 @@ Abstraction abstract_scene(const Scene& scene, uint64_t seed) {
     bool ok = true;
     const Vec2 blo{c.x - 2 * r, c.y - 2 * r}, bhi{c.x + 2 * r, c.y + 2 * r};
     circles.visit(blo, bhi, [&](int id) {
-      const double need = a.positions[id].kind == PositionKind::kObstacle ? kObstacleGap * r : 2 * r;
+      const double need =
+          a.positions[id].kind == PositionKind::kObstacle ? kObstacleGap * r : 2 * r;
       if (ok && dist(c, a.positions[id].at) < need - eps) ok = false;
     });
     if (!ok) return false;
@@ -385,9 +397,8 @@ Abstraction abstract_scene(const Scene& scene, uint64_t seed) {
       auto dir = neighbour_direction(p, q, r);
       if (!dir) continue;
       bool blocked = false;
-      std::vector<int> seen;
-      walls.visit({std::min(p.x, q.x), std::min(p.y, q.y)}, {std::max(p.x, q.x), std::max(p.y, q.y)},
-                  [&](int f) {
+      walls.visit({std::min(p.x, q.x), std::min(p.y, q.y)},
+                  {std::max(p.x, q.x), std::max(p.y, q.y)}, [&](int f) {
                     if (blocked) return;
                     auto own = [&](int pos) {
                       return std::find(fixed_on[pos].begin(), fixed_on[pos].end(), f) !=
@@ -405,7 +416,8 @@ Abstraction abstract_scene(const Scene& scene, uint64_t seed) {
   for (const ObstacleSymbol& o : a.obstacles) ++occupant[o.position];
   std::vector<bool> has_top(a.obstacles.size(), false);
   std::map<std::string, int> symbol_index;
-  for (size_t i = 0; i < a.obstacles.size(); ++i) symbol_index[a.obstacles[i].name] = static_cast<int>(i);
+  for (size_t i = 0; i < a.obstacles.size(); ++i)
+    symbol_index[a.obstacles[i].name] = static_cast<int>(i);
   for (const ObstacleSymbol& o : a.obstacles) {
     if (!o.on.empty()) has_top[symbol_index[o.on]] = true;
   }
@@ -437,8 +449,8 @@ Abstraction abstract_scene(const Scene& scene, uint64_t seed) {
     if (!o.on.empty()) out += "\t\t(upon " + o.name + " " + o.on + ")\n";
   }
   for (const Edge& e : a.edges) {
-    out += std::string("\t\t(") + direction_predicate(e.direction) + " " +
-           a.positions[e.to].name + " " + a.positions[e.from].name + ")\n";
+    out += std::string("\t\t(") + direction_predicate(e.direction) + " " + a.positions[e.to].name +
+           " " + a.positions[e.from].name + ")\n";
   }
   out += "    )\n    (:goal\n\t\t(rAt r " + a.positions[a.goal_position].name + ")\n    )\n)\n";
   a.problem_pddl = std::move(out);
@@ -447,8 +459,7 @@ Abstraction abstract_scene(const Scene& scene, uint64_t seed) {
 }
 
 LiftedTask abstraction_task(const Abstraction& abstraction) {
-  return parse_problem(abstraction.problem_pddl, "<scene abstraction>",
-                       mazenamo::builtin_domain());
+  return parse_problem(abstraction.problem_pddl, "<scene abstraction>", mazenamo::builtin_domain());
 }
 
 std::string mapping_json(const Scene& scene, const Abstraction& a) {

@@ -141,8 +141,8 @@ void check_scene(const Reader& reader, const Scene& scene) {
     if (box.on == box.id) reader.fail(on_path, "box '" + box.id + "' cannot stand on itself");
     if (!path_of.count(box.on)) reader.fail(on_path, "no obstacle has the id '" + box.on + "'");
     if (box.box_class != BoxClass::kLight) {
-      reader.fail(on_path, "only a light box can stand on another obstacle ('" + box.id +
-                               "' is heavy)");
+      reader.fail(on_path,
+                  "only a light box can stand on another obstacle ('" + box.id + "' is heavy)");
     }
     const Rect* base = nullptr;
     if (auto it = movable_by_id.find(box.on); it != movable_by_id.end()) {
@@ -230,12 +230,13 @@ void check_scene(const Reader& reader, const Scene& scene) {
     if (outside(goal.region_min) || outside(goal.region_max)) {
       reader.fail("$.goal.region", "the goal region is not inside the bounds");
     }
-    Rect region{{(goal.region_min.x + goal.region_max.x) / 2,
-                 (goal.region_min.y + goal.region_max.y) / 2},
-                {goal.region_max.x - goal.region_min.x, goal.region_max.y - goal.region_min.y},
-                0};
+    Rect region{
+        {(goal.region_min.x + goal.region_max.x) / 2, (goal.region_min.y + goal.region_max.y) / 2},
+        {goal.region_max.x - goal.region_min.x, goal.region_max.y - goal.region_min.y},
+        0};
     for (const FixedObstacle& f : scene.fixed) {
-      if (f.rect.contains(region.corners()[0], -tol) && f.rect.contains(region.corners()[2], -tol)) {
+      if (f.rect.contains(region.corners()[0], -tol) &&
+          f.rect.contains(region.corners()[2], -tol)) {
         reader.fail("$.goal.region", "the goal region lies inside fixed obstacle '" + f.id + "'");
       }
     }
@@ -261,13 +262,14 @@ Scene parse_scene(std::string_view text, const std::string& file) {
         ++column;
       }
     }
-    throw FlaxError(ExitCode::kBadInput,
-                    file + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                        ": not JSON: " + error.what());
+    throw FlaxError(ExitCode::kBadInput, file + ":" + std::to_string(line) + ":" +
+                                             std::to_string(column) +
+                                             ": not JSON: " + error.what());
   }
   if (!doc.is_object()) reader.fail("$", "expected an object (a flax-scene file)");
-  reader.only_keys(doc, "$", {"format", "version", "name", "unit", "bounds", "fixed", "movable",
-                              "robot", "goal"});
+  reader.only_keys(
+      doc, "$",
+      {"format", "version", "name", "unit", "bounds", "fixed", "movable", "robot", "goal"});
   if (reader.string_at(doc, "format", "$") != "flax-scene") {
     reader.fail("$.format", "expected \"flax-scene\"");
   }
@@ -414,18 +416,19 @@ std::string scene_to_json(const Scene& scene) {
   doc["movable"] = nlohmann::ordered_json::array();
   for (const MovableObstacle& m : scene.movable) {
     nlohmann::ordered_json item = {{"id", m.id},
-                 {"class", m.box_class == BoxClass::kLight ? "light" : "heavy"},
-                 {"center", {m.rect.center.x, m.rect.center.y}},
-                 {"size", {m.rect.size.x, m.rect.size.y}},
-                 {"yaw", m.rect.yaw}};
+                                   {"class", m.box_class == BoxClass::kLight ? "light" : "heavy"},
+                                   {"center", {m.rect.center.x, m.rect.center.y}},
+                                   {"size", {m.rect.size.x, m.rect.size.y}},
+                                   {"yaw", m.rect.yaw}};
     if (!m.on.empty()) item["on"] = m.on;
     doc["movable"].push_back(std::move(item));
   }
   doc["robot"] = {{"pose", {scene.robot.position.x, scene.robot.position.y, scene.robot.yaw}},
                   {"footprint", {scene.robot.footprint.x, scene.robot.footprint.y}}};
   if (scene.goal.is_region) {
-    doc["goal"] = {{"region", {{"min", {scene.goal.region_min.x, scene.goal.region_min.y}},
-                               {"max", {scene.goal.region_max.x, scene.goal.region_max.y}}}}};
+    doc["goal"] = {{"region",
+                    {{"min", {scene.goal.region_min.x, scene.goal.region_min.y}},
+                     {"max", {scene.goal.region_max.x, scene.goal.region_max.y}}}}};
   } else {
     doc["goal"] = {{"point", {scene.goal.point.x, scene.goal.point.y}}};
   }

@@ -21,8 +21,8 @@ Scene generate_scene(const SceneGeneratorOptions& options, uint64_t seed) {
   mazenamo::Rng rng(seed);
   const double u = options.unit;
   Scene scene;
-  scene.name = "warehouse_" + std::to_string(n) + "x" + std::to_string(n) + "_" +
-               std::to_string(seed);
+  scene.name =
+      "warehouse_" + std::to_string(n) + "x" + std::to_string(n) + "_" + std::to_string(seed);
   scene.unit = u;
   scene.bounds_min = {0, 0};
   scene.bounds_max = {n * u, n * u};
@@ -47,7 +47,7 @@ Scene generate_scene(const SceneGeneratorOptions& options, uint64_t seed) {
   int y = 1;
   while (true) {
     y += 1 + static_cast<int>(rng.below(2));  // an aisle of 1 or 2 units
-    if (y + 2 > n - 1) break;                  // a rack row needs an aisle after it
+    if (y + 2 > n - 1) break;                 // a rack row needs an aisle after it
     int x = 1 + 1 + static_cast<int>(rng.below(2));
     while (true) {
       const int length = 2 + static_cast<int>(rng.below(4));  // 2 .. 5 units
@@ -79,7 +79,8 @@ Scene generate_scene(const SceneGeneratorOptions& options, uint64_t seed) {
   std::pair<int, int> goal_cell = free_cells.front();
   for (int tries = 0; tries < 64; ++tries) {
     goal_cell = free_cells[rng.below(free_cells.size())];
-    if (std::abs(goal_cell.first - robot_cell.first) + std::abs(goal_cell.second - robot_cell.second) >=
+    if (std::abs(goal_cell.first - robot_cell.first) +
+            std::abs(goal_cell.second - robot_cell.second) >=
         n / 2) {
       break;
     }

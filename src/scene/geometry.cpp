@@ -122,30 +122,42 @@ std::optional<Direction> neighbour_direction(Vec2 from, Vec2 to, double radius) 
 
 const char* to_string(Direction direction) {
   switch (direction) {
-    case Direction::kUp: return "up";
-    case Direction::kRight: return "right";
-    case Direction::kDown: return "down";
-    case Direction::kLeft: return "left";
+    case Direction::kUp:
+      return "up";
+    case Direction::kRight:
+      return "right";
+    case Direction::kDown:
+      return "down";
+    case Direction::kLeft:
+      return "left";
   }
   return "up";
 }
 
 const char* to_string(PositionKind kind) {
   switch (kind) {
-    case PositionKind::kObstacle: return "obstacle";
-    case PositionKind::kRobot: return "robot";
-    case PositionKind::kGoal: return "goal";
-    case PositionKind::kSteppingStone: return "stepping-stone";
+    case PositionKind::kObstacle:
+      return "obstacle";
+    case PositionKind::kRobot:
+      return "robot";
+    case PositionKind::kGoal:
+      return "goal";
+    case PositionKind::kSteppingStone:
+      return "stepping-stone";
   }
   return "stepping-stone";
 }
 
 double direction_yaw(Direction direction) {
   switch (direction) {
-    case Direction::kRight: return 0;
-    case Direction::kUp: return M_PI / 2;
-    case Direction::kLeft: return M_PI;
-    case Direction::kDown: return -M_PI / 2;
+    case Direction::kRight:
+      return 0;
+    case Direction::kUp:
+      return M_PI / 2;
+    case Direction::kLeft:
+      return M_PI;
+    case Direction::kDown:
+      return -M_PI / 2;
   }
   return 0;
 }

@@ -36,11 +36,20 @@ std::string html_escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -94,7 +103,8 @@ function draw(k) {
     cx.fillStyle = hex(D.colors.obstaclePosition); cx.fill();
   }
   // Bases first, then the boxes on them; a held box rides on the robot.
-  const order = D.boxes.map((b, i) => i).sort((a, b) => D.boxes[a].stackLevel - D.boxes[b].stackLevel);
+  const order = D.boxes.map((b, i) => i).sort(
+      (a, b) => D.boxes[a].stackLevel - D.boxes[b].stackLevel);
   for (const i of order) if (!F.held[i]) boxAt(D.boxes[i], F.boxes[i], 1);
   const a = F.yaw, c = Math.cos(a), s = Math.sin(a), L = D.footprint[0] / 2, W = D.footprint[1] / 2;
   const r = F.robot, body = [[-L, -W], [L, -W], [L, W], [-L, W]].map(
@@ -143,10 +153,11 @@ std::string render_scene_html(const Scene& scene, const std::string& skills_file
   d["radius"] = a.radius;
   d["goal"] = {a.positions[a.goal_position].at.x, a.positions[a.goal_position].at.y};
   d["footprint"] = {scene.robot.footprint.x, scene.robot.footprint.y};
-  d["colors"] = {{"floor", colors::kFloor}, {"wall", colors::kWall},   {"rack", colors::kRack},
-                 {"light", colors::kLight}, {"heavy", colors::kHeavy}, {"robot", colors::kRobot},
-                 {"goal", colors::kGoal},   {"edge", colors::kEdge},   {"stone", colors::kStone},
-                 {"obstaclePosition", colors::kObstaclePosition}};
+  d["colors"] = {{"floor", colors::kFloor}, {"wall", colors::kWall},
+                 {"rack", colors::kRack},   {"light", colors::kLight},
+                 {"heavy", colors::kHeavy}, {"robot", colors::kRobot},
+                 {"goal", colors::kGoal},   {"edge", colors::kEdge},
+                 {"stone", colors::kStone}, {"obstaclePosition", colors::kObstaclePosition}};
   d["fixed"] = nlohmann::json::array();
   for (const FixedObstacle& f : scene.fixed) {
     d["fixed"].push_back({{"corners", corners(f.rect)}, {"rack", f.kind == FixedKind::kRack}});
@@ -197,10 +208,11 @@ std::string render_scene_html(const Scene& scene, const std::string& skills_file
           "</title>\n<style>body{font-family:sans-serif;margin:12px}#step{font-family:monospace;"
           "margin:6px 0}canvas{border:1px solid #ccc}</style></head><body>\n";
   page += "<h3>" + html_escape(title) + "</h3>\n";
-  page += "<div><button id=\"play\">play/pause</button> <button id=\"prev\">&lt;</button> "
-          "<button id=\"next\">&gt;</button> <input id=\"slider\" type=\"range\" min=\"0\" "
-          "value=\"0\" style=\"width:320px\"></div>\n<div id=\"step\"></div>\n"
-          "<canvas id=\"view\"></canvas>\n";
+  page +=
+      "<div><button id=\"play\">play/pause</button> <button id=\"prev\">&lt;</button> "
+      "<button id=\"next\">&gt;</button> <input id=\"slider\" type=\"range\" min=\"0\" "
+      "value=\"0\" style=\"width:320px\"></div>\n<div id=\"step\"></div>\n"
+      "<canvas id=\"view\"></canvas>\n";
   page += "<script type=\"application/json\" id=\"data\">" + script_json(d) + "</script>\n";
   page += "<script>" + std::string(kPlayerScript) + "</script>\n</body></html>\n";
   return page;
@@ -216,8 +228,7 @@ void render_scene_file(const std::string& scene_path, const std::string& skills_
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".html" || ext == ".htm") {
     const std::string page = render_scene_html(
-        scene, skills_path, std::filesystem::path(scene_path).filename().string(),
-        pixels_per_unit);
+        scene, skills_path, std::filesystem::path(scene_path).filename().string(), pixels_per_unit);
     std::ofstream out(out_path, std::ios::binary | std::ios::trunc);
     out << page;
     out.flush();

@@ -118,12 +118,15 @@ void draw(cairo_t* cr, const Scene& scene, const Abstraction& a, const SkillTrac
       set_color(cr, colors::kStone);
       cairo_set_line_width(cr, std::max(1.0, v.scale * a.radius * 0.05));
       cairo_stroke(cr);
-      cairo_arc(cr, v.x(p.at.x), v.y(p.at.y), std::max(1.5, a.radius * v.scale * 0.1), 0,
-                2 * M_PI);
+      cairo_arc(cr, v.x(p.at.x), v.y(p.at.y), std::max(1.5, a.radius * v.scale * 0.1), 0, 2 * M_PI);
       cairo_fill(cr);
+    } else if (p.kind == PositionKind::kRobot) {
+      cairo_arc(cr, v.x(p.at.x), v.y(p.at.y), a.radius * v.scale * 0.96, 0, 2 * M_PI);
+      set_color(cr, colors::kRobot);
+      cairo_set_line_width(cr, std::max(1.0, v.scale * a.radius * 0.05));
+      cairo_stroke(cr);
     } else if (p.kind == PositionKind::kObstacle) {
-      cairo_arc(cr, v.x(p.at.x), v.y(p.at.y), std::max(2.0, a.radius * v.scale * 0.2), 0,
-                2 * M_PI);
+      cairo_arc(cr, v.x(p.at.x), v.y(p.at.y), std::max(2.0, a.radius * v.scale * 0.2), 0, 2 * M_PI);
       set_color(cr, 0xffffff);
       cairo_fill_preserve(cr);
       set_color(cr, colors::kObstaclePosition);
@@ -236,7 +239,8 @@ SkillTrace load_skill_trace(const Scene& scene, const std::string& skills_file) 
           const std::string name = it.value().at("position").get<std::string>();
           Vec2 p = json_point(it.value().at("at"));
           auto known = at.find(name);
-          if (known == at.end() || std::hypot(known->second.x - p.x, known->second.y - p.y) > 1e-6) {
+          if (known == at.end() ||
+              std::hypot(known->second.x - p.x, known->second.y - p.y) > 1e-6) {
             scene_error(skills_file, path + ".targets." + it.key(),
                         "position " + name + " is not where the scene's packing of seed " +
                             std::to_string(trace.seed) + " puts it (wrong scene?)");
@@ -272,7 +276,8 @@ SkillTrace load_skill_trace(const Scene& scene, const std::string& skills_file) 
     }
     for (const auto& [id, from] : first) {
       Vec2 to = now[id];
-      if (std::hypot(to.x - from.x, to.y - from.y) > 1e-9) trace.moved_boxes.push_back({id, from, to});
+      if (std::hypot(to.x - from.x, to.y - from.y) > 1e-9)
+        trace.moved_boxes.push_back({id, from, to});
     }
   } catch (const nlohmann::json::exception& error) {
     throw FlaxError(ExitCode::kBadInput, skills_file + ": malformed skill file: " + error.what());

@@ -29,12 +29,17 @@ bool starts_with(const std::string& s, const char* prefix) { return s.rfind(pref
 
 ExitCode exit_code_for(SearchStatus status) {
   switch (status) {
-    case SearchStatus::kSolved: return ExitCode::kPlanFound;
-    case SearchStatus::kUnsolvable: return ExitCode::kUnsolvable;
+    case SearchStatus::kSolved:
+      return ExitCode::kPlanFound;
+    case SearchStatus::kUnsolvable:
+      return ExitCode::kUnsolvable;
     case SearchStatus::kExhausted:
-    case SearchStatus::kNodeLimit: return ExitCode::kSearchExhausted;
-    case SearchStatus::kMemoryLimit: return ExitCode::kOutOfMemory;
-    case SearchStatus::kTimeLimit: return ExitCode::kOutOfTime;
+    case SearchStatus::kNodeLimit:
+      return ExitCode::kSearchExhausted;
+    case SearchStatus::kMemoryLimit:
+      return ExitCode::kOutOfMemory;
+    case SearchStatus::kTimeLimit:
+      return ExitCode::kOutOfTime;
   }
   return ExitCode::kInternal;
 }
@@ -56,10 +61,9 @@ std::vector<Skill> skills_from_plan(const Abstraction& abstraction, const Lifted
   for (const ObstacleSymbol& o : abstraction.obstacles) scene_id_of[o.name] = o.scene_id;
   const std::vector<std::vector<GroundAtom>> states = simulate(task, plan);
   const Domain& domain = *task.domain;
-  const PredicateId heads[4] = {*domain.find_predicate("dirisup"),
-                                *domain.find_predicate("dirisright"),
-                                *domain.find_predicate("dirisdown"),
-                                *domain.find_predicate("dirisleft")};
+  const PredicateId heads[4] = {
+      *domain.find_predicate("dirisup"), *domain.find_predicate("dirisright"),
+      *domain.find_predicate("dirisdown"), *domain.find_predicate("dirisleft")};
   std::vector<Skill> skills;
   for (size_t i = 0; i < plan.steps.size(); ++i) {
     const PlanStep& step = plan.steps[i];
@@ -127,7 +131,8 @@ std::vector<Skill> skills_from_plan(const Abstraction& abstraction, const Lifted
         if (atom.predicate == heads[d]) heading = d;
       }
     }
-    if (heading < 0) throw FlaxError(ExitCode::kInternal, "skill export: the robot lost its heading");
+    if (heading < 0)
+      throw FlaxError(ExitCode::kInternal, "skill export: the robot lost its heading");
     skill.heading_after = static_cast<Direction>(heading);
     skills.push_back(std::move(skill));
   }
@@ -164,11 +169,13 @@ ScenePlanResult plan_scene(const Scene& scene, const ScenePlanOptions& options) 
     model = ImportanceModel::load(*model_path, "mazenamo");
   }
   if (method == Method::kFlax || method == Method::kPloiRelax) {
-    if (!relax_path) throw FlaxError(ExitCode::kBadInput, "the MazeNamo relaxation rules are missing");
+    if (!relax_path)
+      throw FlaxError(ExitCode::kBadInput, "the MazeNamo relaxation rules are missing");
     relaxation = RelaxationRules::load(*relax_path, *domain);
   }
   if (method == Method::kFlax || method == Method::kPloiComp) {
-    if (!comp_path) throw FlaxError(ExitCode::kBadInput, "the MazeNamo complementary rules are missing");
+    if (!comp_path)
+      throw FlaxError(ExitCode::kBadInput, "the MazeNamo complementary rules are missing");
     complementary = ComplementaryRules::load(*comp_path, *domain);
   }
   result.method = to_string(method);
@@ -259,10 +266,11 @@ std::string skills_json(const Scene& scene, const std::string& scene_file,
   doc["unit"] = scene.unit;
   if (result.abstraction) {
     const Abstraction& a = *result.abstraction;
-    doc["start"] = {{"position", a.positions[a.robot_position].name},
-                    {"at", {a.positions[a.robot_position].at.x, a.positions[a.robot_position].at.y}},
-                    {"heading", to_string(static_cast<Direction>(a.heading))},
-                    {"yaw", direction_yaw(static_cast<Direction>(a.heading))}};
+    doc["start"] = {
+        {"position", a.positions[a.robot_position].name},
+        {"at", {a.positions[a.robot_position].at.x, a.positions[a.robot_position].at.y}},
+        {"heading", to_string(static_cast<Direction>(a.heading))},
+        {"yaw", direction_yaw(static_cast<Direction>(a.heading))}};
     doc["goal"] = {{"position", a.positions[a.goal_position].name},
                    {"at", {a.positions[a.goal_position].at.x, a.positions[a.goal_position].at.y}}};
   }

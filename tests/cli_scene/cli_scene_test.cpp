@@ -52,8 +52,8 @@ class FlaxScene : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   int flax(const std::string& args) {
-    std::string command = quote(FLAX_BINARY) + " " + args + " >" + quote(path("out")) + " 2>" +
-                          quote(path("err"));
+    std::string command =
+        quote(FLAX_BINARY) + " " + args + " >" + quote(path("out")) + " 2>" + quote(path("err"));
     int status = std::system(command.c_str());
     out_ = slurp(path("out"));
     err_ = slurp(path("err"));
@@ -125,9 +125,9 @@ TEST_F(FlaxScene, BadScenesExit33WithTheJsonPath) {
   EXPECT_EQ(flax("scene plan " + quote(path("bad.json")) + " --out " + quote(path("s.json"))), 33);
   EXPECT_NE(err_.find("$.movable[0].class"), std::string::npos) << err_;
   EXPECT_FALSE(fs::exists(path("s.json")));
-  EXPECT_EQ(flax("scene abstract " + quote(path("missing.json")) + " --out " +
-                 quote(path("t.pddl"))),
-            33);
+  EXPECT_EQ(
+      flax("scene abstract " + quote(path("missing.json")) + " --out " + quote(path("t.pddl"))),
+      33);
   EXPECT_EQ(flax("render " + quote(path("bad.json")) + " --out " + quote(path("x.png"))), 33);
 }
 
@@ -153,9 +153,9 @@ TEST_F(FlaxScene, GenerateWritesSeededWarehousesAndABenchSuite) {
                  " --pddl --quiet"),
             0)
       << err_;
-  ASSERT_EQ(flax("scene generate --size 10 --count 3 --seed 7 --out " + quote(path("b")) +
-                 " --quiet"),
-            0);
+  ASSERT_EQ(
+      flax("scene generate --size 10 --count 3 --seed 7 --out " + quote(path("b")) + " --quiet"),
+      0);
   for (int i = 0; i < 3; ++i) {
     const std::string name = "scene_000" + std::to_string(i);
     EXPECT_EQ(slurp(path("a/" + name + ".json")), slurp(path("b/" + name + ".json")));
@@ -164,9 +164,9 @@ TEST_F(FlaxScene, GenerateWritesSeededWarehousesAndABenchSuite) {
   EXPECT_TRUE(fs::exists(path("a/domain.pddl")));
   EXPECT_NE(slurp(path("a/scene_0000.json")), slurp(path("a/scene_0001.json")));
   // The largest size, drawn by `flax render` (a long file: the format tag is found anyway).
-  ASSERT_EQ(flax("scene generate --size 30 --count 1 --seed 3 --out " + quote(path("big")) +
-                 " --quiet"),
-            0);
+  ASSERT_EQ(
+      flax("scene generate --size 30 --count 1 --seed 3 --out " + quote(path("big")) + " --quiet"),
+      0);
   ASSERT_EQ(flax("render " + quote(path("big/scene_0000.json")) + " --out " +
                  quote(path("big.png")) + " --cell 12"),
             0)
@@ -195,7 +195,8 @@ TEST_F(FlaxScene, PlayerPlaysTheSkillsInChromium) {
   std::string command =
       "timeout 60 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
       "--disable-background-networking --disable-component-update --disable-sync "
-      "--user-data-dir=" + quote(path("profile")) + " --dump-dom " +
+      "--user-data-dir=" +
+      quote(path("profile")) + " --dump-dom " +
       quote("file://" + path("player.html") + "#step=" + std::to_string(step)) + " >" +
       quote(path("dom.html")) + " 2>/dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;

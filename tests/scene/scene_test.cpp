@@ -1,9 +1,10 @@
 // The scene room: format and refusals, abstraction (positions, stepping stones, adjacency, no
 // crossings, determinism), planning end to end on scenes with known answers, skills, generator,
 // pictures.
-#include <gtest/gtest.h>
+#include "flax/scene.hpp"
 
 #include <cairo.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
@@ -15,7 +16,6 @@
 #include "flax/errors.hpp"
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
-#include "flax/scene.hpp"
 #include "scene/internal.hpp"
 
 namespace flax::scene {
@@ -34,10 +34,10 @@ nlohmann::json corridor(double length) {
     "robot": {"pose": [0.5, 1.5, 0.0], "footprint": [0.7, 0.5]},
     "goal": {"point": [0, 1.5]}})");
   doc["bounds"]["max"] = {length, 3};
-  doc["fixed"].push_back({{"id", "rack_s"}, {"kind", "rack"}, {"center", {length / 2, 0.5}},
-                          {"size", {length, 1}}});
-  doc["fixed"].push_back({{"id", "rack_n"}, {"kind", "rack"}, {"center", {length / 2, 2.5}},
-                          {"size", {length, 1}}});
+  doc["fixed"].push_back(
+      {{"id", "rack_s"}, {"kind", "rack"}, {"center", {length / 2, 0.5}}, {"size", {length, 1}}});
+  doc["fixed"].push_back(
+      {{"id", "rack_n"}, {"kind", "rack"}, {"center", {length / 2, 2.5}}, {"size", {length, 1}}});
   return doc;
 }
 
@@ -71,8 +71,8 @@ TEST(ScenePlan, AisleBlockedByALightBoxIsClearedByPickingItUp) {
 
 TEST(ScenePlan, AHeavyBoxInTheWayIsPushed) {
   nlohmann::json doc = corridor(8);
-  doc["movable"] = {{{"id", "crate"}, {"class", "heavy"}, {"center", {3.5, 1.5}},
-                     {"size", {0.8, 0.8}}}};
+  doc["movable"] = {
+      {{"id", "crate"}, {"class", "heavy"}, {"center", {3.5, 1.5}}, {"size", {0.8, 0.8}}}};
   doc["goal"]["point"] = {5.5, 1.5};
   ScenePlanResult result = plan(parse(doc));
   ASSERT_EQ(result.exit_code, ExitCode::kPlanFound) << result.message;
@@ -104,8 +104,8 @@ TEST(ScenePlan, ALightBoxOnAHeavyOneIsLiftedOffBeforeTheHeavyOneIsPushed) {
 
 TEST(SceneAbstraction, ARackSpansOnePositionPerUnitAlongItsLength) {
   nlohmann::json doc = corridor(6);
-  doc["fixed"].push_back({{"id", "rack_3"}, {"kind", "rack"}, {"center", {4.5, 1.5}},
-                          {"size", {1, 3}}, {"yaw", 0}});
+  doc["fixed"].push_back(
+      {{"id", "rack_3"}, {"kind", "rack"}, {"center", {4.5, 1.5}}, {"size", {1, 3}}, {"yaw", 0}});
   doc["bounds"]["max"] = {6, 3};
   doc["fixed"][0]["size"] = {6, 1};
   doc["fixed"][1]["size"] = {6, 1};
@@ -132,8 +132,8 @@ TEST(SceneAbstraction, ARackSpansOnePositionPerUnitAlongItsLength) {
   EXPECT_EQ(symbols, 3);
   // A rotated rack spans its positions along its own long axis.
   nlohmann::json turned = corridor(8);
-  turned["fixed"].push_back({{"id", "diag"}, {"kind", "rack"}, {"center", {5, 1.5}},
-                             {"size", {0.6, 0.3}}, {"yaw", 0.3}});
+  turned["fixed"].push_back(
+      {{"id", "diag"}, {"kind", "rack"}, {"center", {5, 1.5}}, {"size", {0.6, 0.3}}, {"yaw", 0.3}});
   turned["fixed"][0]["size"] = {8, 0.2};
   turned["fixed"][0]["center"] = {4, 0.1};
   Abstraction b = abstract_scene(parse(turned), 0);
@@ -155,8 +155,8 @@ TEST(SceneAbstraction, GoalRegionsAndGoalsUnderABox) {
   EXPECT_NEAR(g.y, 1.5, 1e-9);  // the only row of the region a robot's circle fits in
   // A goal point under a box: the robot must stand where the box is.
   nlohmann::json boxed = corridor(8);
-  boxed["movable"] = {{{"id", "carton"}, {"class", "light"}, {"center", {6.5, 1.5}},
-                       {"size", {0.6, 0.6}}}};
+  boxed["movable"] = {
+      {{"id", "carton"}, {"class", "light"}, {"center", {6.5, 1.5}}, {"size", {0.6, 0.6}}}};
   boxed["goal"]["point"] = {6.6, 1.4};
   Abstraction b = abstract_scene(parse(boxed), 0);
   EXPECT_EQ(b.positions[b.goal_position].obstacle, "carton");
@@ -288,11 +288,13 @@ TEST(SceneAbstraction, EveryEdgeFollowsTheAdjacencyRuleAndNoneCrossesAFixedObsta
       const double dx = q.x - p.x, dy = q.y - p.y, d = std::hypot(dx, dy);
       ASSERT_LT(d, kLongReach * r);
       if (d >= kReach * r) {
-        const double off = std::min(std::abs(dx), std::abs(dy)) / std::max(std::abs(dx), std::abs(dy));
+        const double off =
+            std::min(std::abs(dx), std::abs(dy)) / std::max(std::abs(dx), std::abs(dy));
         EXPECT_LE(off, std::tan(kLongConeDegrees * M_PI / 180) + 1e-12);
       }
-      Direction expected = std::abs(dx) >= std::abs(dy) ? (dx > 0 ? Direction::kRight : Direction::kLeft)
-                                                        : (dy > 0 ? Direction::kUp : Direction::kDown);
+      Direction expected = std::abs(dx) >= std::abs(dy)
+                               ? (dx > 0 ? Direction::kRight : Direction::kLeft)
+                               : (dy > 0 ? Direction::kUp : Direction::kDown);
       EXPECT_EQ(e.direction, expected);
       edges.insert({e.from, e.to});
       for (const FixedObstacle& f : scene.fixed) {
@@ -340,7 +342,8 @@ TEST(SceneAbstraction, SteppingStonesOverlapNothingStayInsideAndTouchACircle) {
     }
     // It touched a circle placed before it.
     EXPECT_LT(touch, 1e-5);
-    for (const FixedObstacle& f : scene.fixed) EXPECT_GE(distance_to_rect(p.at, f.rect), r - 1e-5) << f.id;
+    for (const FixedObstacle& f : scene.fixed)
+      EXPECT_GE(distance_to_rect(p.at, f.rect), r - 1e-5) << f.id;
     for (const MovableObstacle& m : scene.movable) {
       EXPECT_GE(distance_to_rect(p.at, m.rect), r - 1e-5) << m.id;
     }
@@ -363,9 +366,9 @@ TEST(SceneGeometry, SegmentsAndTheDirectionalRule) {
   EXPECT_EQ(neighbour_direction({0, 0}, {1, 0}, r), Direction::kRight);
   EXPECT_EQ(neighbour_direction({0, 0}, {0, -1}, r), Direction::kDown);
   EXPECT_EQ(neighbour_direction({0, 0}, {-0.6, 0.7}, r), Direction::kUp);
-  EXPECT_FALSE(neighbour_direction({0, 0}, {1.1, 0}, r));           // 2.2 r: too far
+  EXPECT_FALSE(neighbour_direction({0, 0}, {1.1, 0}, r));                     // 2.2 r: too far
   EXPECT_EQ(neighbour_direction({0, 0}, {1.07, 0.1}, r), Direction::kRight);  // long, in the cone
-  EXPECT_FALSE(neighbour_direction({0, 0}, {0.9, 0.6}, r));         // long, outside the cone
+  EXPECT_FALSE(neighbour_direction({0, 0}, {0.9, 0.6}, r));  // long, outside the cone
 }
 
 // ---- Malformed and non-abstractable scenes -----------------------------------------------------
@@ -387,52 +390,100 @@ TEST(SceneFormat, EachKindOfFaultNamesItsJsonPathAndReason) {
       {"unit not positive", [](auto& d) { d["unit"] = -1; }, "$.unit", "positive"},
       {"unit a string", [](auto& d) { d["unit"] = "1m"; }, "$.unit", "expected a number"},
       {"unknown field", [](auto& d) { d["obstacles"] = 1; }, "$.obstacles", "unknown field"},
-      {"bounds inverted", [](auto& d) { d["bounds"]["max"] = {0, 0}; }, "$.bounds", "at least one unit"},
-      {"workspace too large", [](auto& d) { d["bounds"]["max"] = {1e9, 3}; }, "$.bounds",
-       "more than 200 units"},
-      {"point of three", [](auto& d) { d["bounds"]["min"] = {0, 0, 0}; }, "$.bounds.min", "[x, y]"},
+      {"bounds inverted",
+       [](auto& d) {
+         d["bounds"]["max"] = {0, 0};
+       },
+       "$.bounds", "at least one unit"},
+      {"workspace too large",
+       [](auto& d) {
+         d["bounds"]["max"] = {1e9, 3};
+       },
+       "$.bounds", "more than 200 units"},
+      {"point of three",
+       [](auto& d) {
+         d["bounds"]["min"] = {0, 0, 0};
+       },
+       "$.bounds.min", "[x, y]"},
       {"fixed not a list", [](auto& d) { d["fixed"] = 3; }, "$.fixed", "expected an array"},
-      {"zero size", [](auto& d) { d["fixed"][0]["size"] = {0, 1}; }, "$.fixed[0].size", "positive"},
+      {"zero size",
+       [](auto& d) {
+         d["fixed"][0]["size"] = {0, 1};
+       },
+       "$.fixed[0].size", "positive"},
       {"bad kind", [](auto& d) { d["fixed"][1]["kind"] = "shelf"; }, "$.fixed[1].kind", "\"rack\""},
       {"duplicate id", [](auto& d) { d["movable"][0]["id"] = "rack_north"; }, "$.movable[0].id",
        "also used at $.fixed[1]"},
       {"bad class", [](auto& d) { d["movable"][0]["class"] = "medium"; }, "$.movable[0].class",
        "\"light\" or \"heavy\""},
-      {"on nothing", [](auto& d) { d["movable"][1]["on"] = "ghost"; }, "$.movable[1].on", "'ghost'"},
-      {"heavy on top", [](auto& d) {
-         d["movable"][1]["class"] = "heavy";
-       }, "$.movable[1].on", "only a light box"},
+      {"on nothing", [](auto& d) { d["movable"][1]["on"] = "ghost"; }, "$.movable[1].on",
+       "'ghost'"},
+      {"heavy on top", [](auto& d) { d["movable"][1]["class"] = "heavy"; }, "$.movable[1].on",
+       "only a light box"},
       {"on a light box", [](auto& d) { d["movable"][0]["class"] = "light"; }, "$.movable[1].on",
        "which is light"},
-      {"box too big", [](auto& d) { d["movable"][0]["size"] = {1.5, 0.8}; }, "$.movable[0].size",
-       "larger than the unit"},
-      {"box outside", [](auto& d) { d["movable"][0]["center"] = {7.8, 1.5}; }, "$.movable[0]",
-       "outside the bounds"},
-      {"boxes overlap", [](auto& d) {
+      {"box too big",
+       [](auto& d) {
+         d["movable"][0]["size"] = {1.5, 0.8};
+       },
+       "$.movable[0].size", "larger than the unit"},
+      {"box outside",
+       [](auto& d) {
+         d["movable"][0]["center"] = {7.8, 1.5};
+       },
+       "$.movable[0]", "outside the bounds"},
+      {"boxes overlap",
+       [](auto& d) {
          d["movable"][1].erase("on");
          d["movable"][1]["center"] = {3.9, 1.5};
-       }, "$.movable[1]", "overlaps box 'crate_1'"},
-      {"box in a rack", [](auto& d) {
+       },
+       "$.movable[1]", "overlaps box 'crate_1'"},
+      {"box in a rack",
+       [](auto& d) {
          d["movable"].erase(1);
          d["movable"][0]["center"] = {3.5, 1.0};
-       }, "$.movable[0]",
-       "overlaps fixed obstacle 'rack_south'"},
-      {"pose of two", [](auto& d) { d["robot"]["pose"] = {1, 1}; }, "$.robot.pose", "[x, y, yaw]"},
-      {"robot outside", [](auto& d) { d["robot"]["pose"] = {9, 1.5, 0}; }, "$.robot.pose",
-       "outside the bounds"},
-      {"robot in a box", [](auto& d) { d["robot"]["pose"] = {3.2, 1.5, 0}; }, "$.robot.pose",
-       "overlaps box 'crate_1'"},
-      {"robot too big", [](auto& d) { d["robot"]["footprint"] = {1.2, 0.8}; }, "$.robot.footprint",
-       "larger than the unit"},
-      {"goal in a rack", [](auto& d) { d["goal"]["point"] = {6, 2.5}; }, "$.goal.point",
-       "inside fixed obstacle 'rack_north'"},
-      {"goal outside", [](auto& d) { d["goal"]["point"] = {6, -1}; }, "$.goal.point",
-       "outside the bounds"},
-      {"two goals", [](auto& d) { d["goal"]["region"] = {{"min", {1, 1}}, {"max", {2, 2}}}; },
+       },
+       "$.movable[0]", "overlaps fixed obstacle 'rack_south'"},
+      {"pose of two",
+       [](auto& d) {
+         d["robot"]["pose"] = {1, 1};
+       },
+       "$.robot.pose", "[x, y, yaw]"},
+      {"robot outside",
+       [](auto& d) {
+         d["robot"]["pose"] = {9, 1.5, 0};
+       },
+       "$.robot.pose", "outside the bounds"},
+      {"robot in a box",
+       [](auto& d) {
+         d["robot"]["pose"] = {3.2, 1.5, 0};
+       },
+       "$.robot.pose", "overlaps box 'crate_1'"},
+      {"robot too big",
+       [](auto& d) {
+         d["robot"]["footprint"] = {1.2, 0.8};
+       },
+       "$.robot.footprint", "larger than the unit"},
+      {"goal in a rack",
+       [](auto& d) {
+         d["goal"]["point"] = {6, 2.5};
+       },
+       "$.goal.point", "inside fixed obstacle 'rack_north'"},
+      {"goal outside",
+       [](auto& d) {
+         d["goal"]["point"] = {6, -1};
+       },
+       "$.goal.point", "outside the bounds"},
+      {"two goals",
+       [](auto& d) {
+         d["goal"]["region"] = {{"min", {1, 1}}, {"max", {2, 2}}};
+       },
        "$.goal", "exactly one"},
-      {"empty region", [](auto& d) {
+      {"empty region",
+       [](auto& d) {
          d["goal"] = {{"region", {{"min", {2, 1}}, {"max", {1, 2}}}}};
-       }, "$.goal.region", "max > min"},
+       },
+       "$.goal.region", "max > min"},
   };
   for (const Fault& fault : faults) {
     nlohmann::json doc = good;
