@@ -9,7 +9,8 @@
 //   well-formed scene that cannot be abstracted (robot outside the bounds, goal inside a fixed
 //   obstacle, overlapping boxes, ...) is refused the same way, naming the objects.
 // - abstract_scene() is deterministic: the same scene and seed give the same positions, edges and
-//   PDDL text on every platform (own PRNG, no unordered iteration). Positions: one per obstacle at
+//   PDDL text (own PRNG, no unordered iteration; the only platform input is the C library's
+//   sin/cos for ring points and rotated rectangles). Positions: one per obstacle at
 //   the centre of its axis-aligned bounding box, a rack one per unit along its length, the robot's
 //   and the goal's, then stepping stones of radius r = unit / 2 packed into the free space
 //   (seeded, saturating, each touching an existing circle; docs/scene.md says how).
