@@ -139,6 +139,7 @@ flax_room(rules USES pddl LINKS nlohmann_json::nlohmann_json)
 flax_room(mazenamo USES pddl plan LINKS PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 flax_room(methods USES search plan learn rules HEADERS run_record.hpp solve.hpp)
 flax_room(training USES methods learn mazenamo)
+flax_room(scene USES pddl plan methods mazenamo LINKS PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 flax_room(bench USES methods LINKS nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # The commit of the binary, for the record of every run (flax/run_record.hpp, build_commit()):
