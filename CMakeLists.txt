@@ -121,3 +121,24 @@ if(FLAX_BENCHMARKS)
       FLAX_SHARED_DIR="${FLAX_SHARED_DIR}" FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endforeach()
 endif()
+
+# ---- Python module (python/, docs/python.md) -------------------------------------------------
+# `import flax`: on by default where pybind11 (Debian: pybind11-dev) and the Python headers are
+# installed. python/CMakeLists.txt makes the room libraries position independent.
+find_package(Python 3.8 QUIET COMPONENTS Interpreter Development.Module)
+if(Python_FOUND)
+  find_package(pybind11 2.6 QUIET CONFIG)
+endif()
+if(pybind11_FOUND)
+  set(FLAX_PYTHON_DEFAULT ON)
+else()
+  set(FLAX_PYTHON_DEFAULT OFF)
+endif()
+option(FLAX_PYTHON "Build the Python module flax (needs pybind11 and the Python headers)"
+       ${FLAX_PYTHON_DEFAULT})
+if(FLAX_PYTHON)
+  add_subdirectory(python)
+else()
+  message(STATUS "flax: Python module off (install pybind11-dev and python3-dev, or "
+                 "-DFLAX_PYTHON=ON)")
+endif()

@@ -4,6 +4,7 @@ set -euo pipefail
 packages=(build-essential g++ cmake ninja-build clang libclang-rt-14-dev
           libgtest-dev libgmock-dev libbenchmark-dev
           libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev libcairo2-dev pkg-config
+          python3-dev pybind11-dev  # the Python module (python/, docs/python.md)
           chromium)  # chromium: tests/cli_mazenamo opens the HTML plan player headless
 missing=()
 for p in "${packages[@]}"; do
