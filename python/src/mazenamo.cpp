@@ -1,11 +1,13 @@
 // flax._flax.mazenamo: the generator, the map formats and the renderer of include/flax/
 // mazenamo.hpp, as `flax mazenamo` and `flax render` use them (src/cli/mazenamo.cpp, render.cpp).
+#include "flax/mazenamo.hpp"
+
+#include <fmt/format.h>
 #include <pybind11/operators.h>
 #include <pybind11/stl.h>
 
 #include <cctype>
 #include <filesystem>
-#include <fmt/format.h>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -14,7 +16,6 @@
 
 #include "bindings.hpp"
 #include "flax/errors.hpp"
-#include "flax/mazenamo.hpp"
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
 
@@ -70,8 +71,8 @@ TaskHandle load_task(const std::optional<std::string>& text, const std::string& 
   if (first_meaningful(contents) == '(') {
     handle.task = std::make_shared<const LiftedTask>(parse_problem(contents, label, domain));
   } else {
-    handle.task = std::make_shared<const LiftedTask>(
-        mz::task_from_map(parse_map(contents, label), domain));
+    handle.task =
+        std::make_shared<const LiftedTask>(mz::task_from_map(parse_map(contents, label), domain));
   }
   return handle;
 }
@@ -95,8 +96,8 @@ mz::RenderOptions render_options(const LiftedTask& task, int cell, const NamedSe
     std::vector<std::pair<std::string, mz::ObjectSet>> named;
     for (const auto& [name, set] : *sets) {
       if (set < 0 || set > static_cast<int>(mz::ObjectSet::kRule)) {
-        throw FlaxError(ExitCode::kUsage, fmt::format("object set {} of '{}' is not 0..3", set,
-                                                      name));
+        throw FlaxError(ExitCode::kUsage,
+                        fmt::format("object set {} of '{}' is not 0..3", set, name));
       }
       named.emplace_back(name, static_cast<mz::ObjectSet>(set));
     }
@@ -173,11 +174,13 @@ void bind_mazenamo(py::module_& parent) {
                       "A MazeNamo map: an n x n grid (row 0 at the top), the robot's cell and "
                       "heading, the goal cell, and whether the robot holds a light box.")
       .def_property_readonly("size", [](const mz::Map& map) { return map.size; })
-      .def_property_readonly("robot", [](const mz::Map& map) { return cell_of(map, map.robot); },
-                             "(row, col) of the robot")
+      .def_property_readonly(
+          "robot", [](const mz::Map& map) { return cell_of(map, map.robot); },
+          "(row, col) of the robot")
       .def_property_readonly("heading", &heading_of, "'up', 'right', 'down' or 'left'")
-      .def_property_readonly("goal", [](const mz::Map& map) { return cell_of(map, map.goal); },
-                             "(row, col) of the goal")
+      .def_property_readonly(
+          "goal", [](const mz::Map& map) { return cell_of(map, map.goal); },
+          "(row, col) of the goal")
       .def_property_readonly("holding_light", [](const mz::Map& map) { return map.holding_light; })
       .def_property_readonly("text", &mz::map_to_text, "the text map format (docs/mazenamo.md)")
       .def_property_readonly("json", &mz::map_to_json, "the JSON map format (docs/mazenamo.md)")
@@ -196,15 +199,16 @@ void bind_mazenamo(py::module_& parent) {
       .def(py::self == py::self)
       .def("__repr__",
            [](const mz::Map& map) {
-             return fmt::format("<flax.mazenamo.Maze {0}x{0}, robot at ({1}, {2}) facing {3}, "
-                                "goal at ({4}, {5})>",
-                                map.size, map.row(map.robot), map.col(map.robot),
-                                heading_of(map), map.row(map.goal), map.col(map.goal));
+             return fmt::format(
+                 "<flax.mazenamo.Maze {0}x{0}, robot at ({1}, {2}) facing {3}, "
+                 "goal at ({4}, {5})>",
+                 map.size, map.row(map.robot), map.col(map.robot), heading_of(map),
+                 map.row(map.goal), map.col(map.goal));
            })
       .def("__str__", &mz::map_to_text)
-      .def(py::pickle(
-          [](const mz::Map& map) { return mz::map_to_json(map); },
-          [](const std::string& json) { return mz::parse_map_json(json, "<pickle>"); }));
+      .def(
+          py::pickle([](const mz::Map& map) { return mz::map_to_json(map); },
+                     [](const std::string& json) { return mz::parse_map_json(json, "<pickle>"); }));
 
   m.def("generate", &generate, py::arg("size"), py::arg("seed"), py::arg("wall_ppm"),
         py::arg("heavy_ppm"), py::arg("light_ppm"));

@@ -28,8 +28,8 @@ py::handle new_error_type(py::module_& m, const char* name, py::handle bases, co
 // Decodes with replacement: messages quote user files, which need not be UTF-8.
 py::str message_text(const char* what) {
   const std::string text(what);
-  PyObject* str = PyUnicode_DecodeUTF8(text.data(), static_cast<Py_ssize_t>(text.size()),
-                                       "replace");
+  PyObject* str =
+      PyUnicode_DecodeUTF8(text.data(), static_cast<Py_ssize_t>(text.size()), "replace");
   if (str == nullptr) throw py::error_already_set();
   return py::reinterpret_steal<py::str>(str);
 }
@@ -42,20 +42,25 @@ void raise_flax_error(py::handle type, const FlaxError& error, const SourceLocat
   if (where != nullptr) {
     instance.attr("file") = message_text(where->file.c_str());
     instance.attr("line") = where->line > 0 ? py::object(py::int_(where->line)) : py::none();
-    instance.attr("column") =
-        where->column > 0 ? py::object(py::int_(where->column)) : py::none();
+    instance.attr("column") = where->column > 0 ? py::object(py::int_(where->column)) : py::none();
   }
   PyErr_SetObject(type.ptr(), instance.ptr());
 }
 
 py::handle type_for(ExitCode code) {
   switch (code) {
-    case ExitCode::kUsage: return error_types.usage;
-    case ExitCode::kInvalidPlan: return error_types.invalid_plan;
-    case ExitCode::kBadInput: return error_types.bad_input;
-    case ExitCode::kUnsupported: return error_types.unsupported;
-    case ExitCode::kInternal: return error_types.internal;
-    default: return error_types.base;
+    case ExitCode::kUsage:
+      return error_types.usage;
+    case ExitCode::kInvalidPlan:
+      return error_types.invalid_plan;
+    case ExitCode::kBadInput:
+      return error_types.bad_input;
+    case ExitCode::kUnsupported:
+      return error_types.unsupported;
+    case ExitCode::kInternal:
+      return error_types.internal;
+    default:
+      return error_types.base;
   }
 }
 

@@ -1,11 +1,11 @@
 // flax._flax.Task, parse, plan, validate and score: the library calls of `flax plan`, `flax
 // validate` and `flax score` (src/cli/plan.cpp, validate.cpp, score.cpp), with the results as
 // Python dicts and lists for python/flax/__init__.py to wrap.
+#include <fmt/format.h>
 #include <pybind11/stl.h>
 
 #include <chrono>
 #include <cmath>
-#include <fmt/format.h>
 #include <optional>
 #include <string>
 #include <utility>
@@ -28,15 +28,15 @@ using Clock = std::chrono::steady_clock;
 
 // PDDL names and messages quote user text, which need not be UTF-8; pybind11's own conversion
 // would raise UnicodeDecodeError on such bytes.
-py::str str(const std::string& text) {
-  PyObject* object = PyUnicode_DecodeUTF8(text.data(), static_cast<Py_ssize_t>(text.size()),
-                                          "replace");
+py::str py_text(const std::string& text) {
+  PyObject* object =
+      PyUnicode_DecodeUTF8(text.data(), static_cast<Py_ssize_t>(text.size()), "replace");
   if (object == nullptr) throw py::error_already_set();
   return py::reinterpret_steal<py::str>(object);
 }
 
 py::object optional_str(const std::string& text) {
-  return text.empty() ? py::object(py::none()) : py::object(str(text));
+  return text.empty() ? py::object(py::none()) : py::object(py_text(text));
 }
 
 std::string type_spec_string(const Domain& domain, const TypeSpec& spec) {
@@ -100,11 +100,11 @@ MethodInputs method_inputs(const PlanArgs& args, const LiftedTask& task) {
   std::string comp_path = args.comp_rules;
   if (model_path.empty()) model_path = default_model_path(domain, args.seed).value_or("");
   if (model_path.empty() && args.seed != 0 && args.method != "pure") {
-    throw FlaxError(ExitCode::kUsage,
-                    fmt::format("flax.plan: no model of seed {} for domain '{}': expected "
-                                "data/{} (flax train --seed {} makes one), or give model=",
-                                args.seed, domain, default_model_name(domain, args.seed),
-                                args.seed));
+    throw FlaxError(
+        ExitCode::kUsage,
+        fmt::format("flax.plan: no model of seed {} for domain '{}': expected "
+                    "data/{} (flax train --seed {} makes one), or give model=",
+                    args.seed, domain, default_model_name(domain, args.seed), args.seed));
   }
   if (relax_path.empty()) relax_path = default_relaxation_rules_path(domain).value_or("");
   if (comp_path.empty()) comp_path = default_complementary_rules_path(domain).value_or("");
@@ -154,8 +154,8 @@ PlanRun run_plan(const LiftedTask& task, const PlanArgs& args) {
   const auto engines = search_engines();
   if (std::find(engines.begin(), engines.end(), args.engine) == engines.end()) {
     throw FlaxError(ExitCode::kUsage,
-                    fmt::format("flax.plan: unknown engine '{}' (expected one of: {})",
-                                args.engine, fmt::join(engines, ", ")));
+                    fmt::format("flax.plan: unknown engine '{}' (expected one of: {})", args.engine,
+                                fmt::join(engines, ", ")));
   }
   PlanRun run;
   run.inputs = method_inputs(args, task);
@@ -187,12 +187,17 @@ PlanRun run_plan(const LiftedTask& task, const PlanArgs& args) {
 
 int exit_code_for(SearchStatus status) {
   switch (status) {
-    case SearchStatus::kSolved: return static_cast<int>(ExitCode::kPlanFound);
-    case SearchStatus::kUnsolvable: return static_cast<int>(ExitCode::kUnsolvable);
+    case SearchStatus::kSolved:
+      return static_cast<int>(ExitCode::kPlanFound);
+    case SearchStatus::kUnsolvable:
+      return static_cast<int>(ExitCode::kUnsolvable);
     case SearchStatus::kExhausted:
-    case SearchStatus::kNodeLimit: return static_cast<int>(ExitCode::kSearchExhausted);
-    case SearchStatus::kMemoryLimit: return static_cast<int>(ExitCode::kOutOfMemory);
-    case SearchStatus::kTimeLimit: return static_cast<int>(ExitCode::kOutOfTime);
+    case SearchStatus::kNodeLimit:
+      return static_cast<int>(ExitCode::kSearchExhausted);
+    case SearchStatus::kMemoryLimit:
+      return static_cast<int>(ExitCode::kOutOfMemory);
+    case SearchStatus::kTimeLimit:
+      return static_cast<int>(ExitCode::kOutOfTime);
   }
   return static_cast<int>(ExitCode::kInternal);
 }
@@ -223,7 +228,7 @@ py::dict search_dict(const SearchStats& s) {
 
 py::dict step_dict(const StepReport& step) {
   py::dict d;
-  d["step"] = str(step.step);
+  d["step"] = py_text(step.step);
   d["objects"] = step.objects;
   d["threshold"] = step.threshold ? py::object(py::float_(*step.threshold)) : py::none();
   d["started_at"] = step.started_at;
@@ -232,10 +237,10 @@ py::dict step_dict(const StepReport& step) {
   d["status"] = to_string(step.status);
   d["plan_valid_on_full"] = step.plan_valid_on_full;
   py::list added;
-  for (const AddedObject& object : step.added) added.append(py::make_tuple(str(object.name),
-                                                                           str(object.reason)));
+  for (const AddedObject& object : step.added)
+    added.append(py::make_tuple(py_text(object.name), py_text(object.reason)));
   d["added"] = added;
-  d["detail"] = str(step.detail);
+  d["detail"] = py_text(step.detail);
   d["grounding"] = grounding_dict(step.grounding);
   d["search"] = search_dict(step.search);
   return d;
@@ -245,13 +250,13 @@ py::dict plan_dict(const Plan& plan, int64_t cost, const LiftedTask& task) {
   py::list actions;
   for (const PlanStep& step : plan.steps) {
     py::list args;
-    for (ObjectId o : step.args) args.append(str(task.object_names[o]));
-    actions.append(py::make_tuple(str(task.domain->actions[step.action].name), args));
+    for (ObjectId o : step.args) args.append(py_text(task.object_names[o]));
+    actions.append(py::make_tuple(py_text(task.domain->actions[step.action].name), args));
   }
   py::dict d;
   d["actions"] = actions;
   d["cost"] = cost;
-  d["text"] = str(write_plan(plan, task));
+  d["text"] = py_text(write_plan(plan, task));
   return d;
 }
 
@@ -285,9 +290,9 @@ py::dict plan_binding(const TaskHandle& handle, const PlanArgs& args) {
     if (result.status == SearchStatus::kUnsolvable) detail = step.detail;
   }
   d["steps"] = steps;
-  d["detail"] = str(detail);
+  d["detail"] = py_text(detail);
   py::list final_objects;
-  for (ObjectId o : result.final_objects) final_objects.append(str(task.object_names[o]));
+  for (ObjectId o : result.final_objects) final_objects.append(py_text(task.object_names[o]));
   d["final_objects"] = final_objects;
   return d;
 }
@@ -308,19 +313,19 @@ py::dict validate_binding(const TaskHandle& handle, const std::optional<std::str
   d["valid"] = result.valid;
   d["cost"] = result.cost;
   d["length"] = plan.steps.size();
-  d["message"] = str(result.message);
+  d["message"] = py_text(result.message);
   const bool step_failed = result.failed_step >= 0;
   d["failed_step"] = step_failed ? py::object(py::int_(result.failed_step)) : py::none();
   d["failed_action"] = step_failed
-                           ? py::object(str(step_string(plan.steps[result.failed_step], task)))
+                           ? py::object(py_text(step_string(plan.steps[result.failed_step], task)))
                            : py::none();
-  d["step_problem"] = str(result.step_problem);
+  d["step_problem"] = py_text(result.step_problem);
   py::list unsatisfied, unmet;
   for (const GoalLiteral& literal : result.unsatisfied_literals) {
-    unsatisfied.append(str(literal_string(literal, task)));
+    unsatisfied.append(py_text(literal_string(literal, task)));
   }
   for (const GoalLiteral& literal : result.unmet_goals) {
-    unmet.append(str(literal_string(literal, task)));
+    unmet.append(py_text(literal_string(literal, task)));
   }
   d["unsatisfied"] = unsatisfied;
   d["unmet_goals"] = unmet;
@@ -350,9 +355,9 @@ py::tuple score_binding(const TaskHandle& handle, const std::string& model) {
   }
   py::list pairs;
   for (ObjectId o = 0; o < task.num_objects(); ++o) {
-    pairs.append(py::make_tuple(str(task.object_names[o]), scores[o]));
+    pairs.append(py::make_tuple(py_text(task.object_names[o]), scores[o]));
   }
-  return py::make_tuple(str(model_path), pairs);
+  return py::make_tuple(py_text(model_path), pairs);
 }
 
 // ---- Task ----------------------------------------------------------------------------------
@@ -363,146 +368,160 @@ void bind_task(py::module_& m) {
       "A parsed PDDL task (domain and problem). Immutable; made by flax.parse(). Objects list "
       "the domain's constants first, then the problem's objects; names are lower-case.");
   auto T = [](const TaskHandle& h) -> const LiftedTask& { return *h.task; };
-  task.def_property_readonly("name", [T](const TaskHandle& h) { return str(T(h).problem_name); },
-                             "the problem's name")
+  task.def_property_readonly(
+          "name", [T](const TaskHandle& h) { return py_text(T(h).problem_name); },
+          "the problem's name")
       .def_property_readonly("domain_name",
-                             [T](const TaskHandle& h) { return str(T(h).domain->name); })
-      .def_property_readonly("domain_file", [](const TaskHandle& h) { return str(h.domain_label); },
-                             "the domain's path, or '<domain>' when parsed from text")
-      .def_property_readonly("problem_file",
-                             [](const TaskHandle& h) { return str(h.problem_label); },
-                             "the problem's path, or '<problem>' when parsed from text")
+                             [T](const TaskHandle& h) { return py_text(T(h).domain->name); })
+      .def_property_readonly(
+          "domain_file", [](const TaskHandle& h) { return py_text(h.domain_label); },
+          "the domain's path, or '<domain>' when parsed from text")
+      .def_property_readonly(
+          "problem_file", [](const TaskHandle& h) { return py_text(h.problem_label); },
+          "the problem's path, or '<problem>' when parsed from text")
       .def_property_readonly("requirements",
                              [T](const TaskHandle& h) {
                                py::list out;
-                               for (const auto& r : T(h).domain->requirements) out.append(str(r));
+                               for (const auto& r : T(h).domain->requirements)
+                                 out.append(py_text(r));
                                return out;
                              })
-      .def_property_readonly("types",
-                             [T](const TaskHandle& h) {
-                               py::dict out;
-                               const Domain& d = *T(h).domain;
-                               for (const Type& type : d.types) {
-                                 out[str(type.name)] =
-                                     type.parent < 0 ? py::object(py::none())
-                                                     : py::object(str(d.types[type.parent].name));
-                               }
-                               return out;
-                             },
-                             "type name -> parent type name (None for 'object')")
-      .def_property_readonly("objects",
-                             [T](const TaskHandle& h) {
-                               py::list out;
-                               for (const auto& name : T(h).object_names) out.append(str(name));
-                               return out;
-                             },
-                             "every object name, constants first, in object-id order")
-      .def_property_readonly("object_types",
-                             [T](const TaskHandle& h) {
-                               const LiftedTask& t = T(h);
-                               py::dict out;
-                               for (ObjectId o = 0; o < t.num_objects(); ++o) {
-                                 out[str(t.object_names[o])] =
-                                     str(t.domain->types[t.object_types[o]].name);
-                               }
-                               return out;
-                             },
-                             "object name -> type name")
+      .def_property_readonly(
+          "types",
+          [T](const TaskHandle& h) {
+            py::dict out;
+            const Domain& d = *T(h).domain;
+            for (const Type& type : d.types) {
+              out[py_text(type.name)] = type.parent < 0
+                                            ? py::object(py::none())
+                                            : py::object(py_text(d.types[type.parent].name));
+            }
+            return out;
+          },
+          "type name -> parent type name (None for 'object')")
+      .def_property_readonly(
+          "objects",
+          [T](const TaskHandle& h) {
+            py::list out;
+            for (const auto& name : T(h).object_names) out.append(py_text(name));
+            return out;
+          },
+          "every object name, constants first, in object-id order")
+      .def_property_readonly(
+          "object_types",
+          [T](const TaskHandle& h) {
+            const LiftedTask& t = T(h);
+            py::dict out;
+            for (ObjectId o = 0; o < t.num_objects(); ++o) {
+              out[py_text(t.object_names[o])] = py_text(t.domain->types[t.object_types[o]].name);
+            }
+            return out;
+          },
+          "object name -> type name")
       .def_property_readonly("constants",
                              [T](const TaskHandle& h) {
                                py::list out;
                                for (const auto& name : T(h).domain->constant_names) {
-                                 out.append(str(name));
+                                 out.append(py_text(name));
                                }
                                return out;
                              })
-      .def_property_readonly("predicates",
-                             [T](const TaskHandle& h) {
-                               const Domain& d = *T(h).domain;
-                               py::dict out;
-                               for (const Predicate& p : d.predicates) {
-                                 py::list types;
-                                 for (const TypeSpec& spec : p.parameter_types) {
-                                   types.append(str(type_spec_string(d, spec)));
-                                 }
-                                 out[str(p.name)] = py::tuple(types);
-                               }
-                               return out;
-                             },
-                             "predicate name -> tuple of its parameter types")
-      .def_property_readonly("actions",
-                             [T](const TaskHandle& h) {
-                               py::list out;
-                               for (const ActionSchema& a : T(h).domain->actions) {
-                                 out.append(str(a.name));
-                               }
-                               return out;
-                             },
-                             "the action schemas' names, in declaration order")
-      .def_property_readonly("action_parameters",
-                             [T](const TaskHandle& h) {
-                               const Domain& d = *T(h).domain;
-                               py::dict out;
-                               for (const ActionSchema& a : d.actions) {
-                                 py::list params;
-                                 for (const Parameter& p : a.parameters) {
-                                   params.append(py::make_tuple(
-                                       str(p.name), str(type_spec_string(d, p.type))));
-                                 }
-                                 out[str(a.name)] = params;
-                               }
-                               return out;
-                             },
-                             "action name -> list of (parameter, type)")
-      .def_property_readonly("init",
-                             [T](const TaskHandle& h) {
-                               const LiftedTask& t = T(h);
-                               py::list out;
-                               for (const GroundAtom& atom : t.init) {
-                                 out.append(str(atom_string(atom, t)));
-                               }
-                               return out;
-                             },
-                             "the initial atoms as PDDL text, sorted")
-      .def_property_readonly("goal",
-                             [T](const TaskHandle& h) {
-                               const LiftedTask& t = T(h);
-                               py::list out;
-                               for (const GoalLiteral& g : t.goal) {
-                                 out.append(str(literal_string(g, t)));
-                               }
-                               return out;
-                             },
-                             "the goal's literals as PDDL text, in the order written")
-      .def_property_readonly("goal_objects",
-                             [T](const TaskHandle& h) {
-                               const LiftedTask& t = T(h);
-                               py::list out;
-                               for (ObjectId o : t.goal_objects()) {
-                                 out.append(str(t.object_names[o]));
-                               }
-                               return out;
-                             },
-                             "the objects the goal names (every method keeps them)")
-      .def_property_readonly("metric_total_cost",
-                             [T](const TaskHandle& h) { return T(h).metric_total_cost; },
-                             "whether the problem minimises total-cost (else each action costs 1)")
-      .def("domain_pddl", [T](const TaskHandle& h) { return str(write_domain(*T(h).domain)); },
-           "the domain as PDDL text that parses back to an equal domain")
-      .def("problem_pddl", [T](const TaskHandle& h) { return str(write_problem(T(h))); },
-           "the problem as PDDL text that parses back to an equal problem")
+      .def_property_readonly(
+          "predicates",
+          [T](const TaskHandle& h) {
+            const Domain& d = *T(h).domain;
+            py::dict out;
+            for (const Predicate& p : d.predicates) {
+              py::list types;
+              for (const TypeSpec& spec : p.parameter_types) {
+                types.append(py_text(type_spec_string(d, spec)));
+              }
+              out[py_text(p.name)] = py::tuple(types);
+            }
+            return out;
+          },
+          "predicate name -> tuple of its parameter types")
+      .def_property_readonly(
+          "actions",
+          [T](const TaskHandle& h) {
+            py::list out;
+            for (const ActionSchema& a : T(h).domain->actions) {
+              out.append(py_text(a.name));
+            }
+            return out;
+          },
+          "the action schemas' names, in declaration order")
+      .def_property_readonly(
+          "action_parameters",
+          [T](const TaskHandle& h) {
+            const Domain& d = *T(h).domain;
+            py::dict out;
+            for (const ActionSchema& a : d.actions) {
+              py::list params;
+              for (const Parameter& p : a.parameters) {
+                params.append(
+                    py::make_tuple(py_text(p.name), py_text(type_spec_string(d, p.type))));
+              }
+              out[py_text(a.name)] = params;
+            }
+            return out;
+          },
+          "action name -> list of (parameter, type)")
+      .def_property_readonly(
+          "init",
+          [T](const TaskHandle& h) {
+            const LiftedTask& t = T(h);
+            py::list out;
+            for (const GroundAtom& atom : t.init) {
+              out.append(py_text(atom_string(atom, t)));
+            }
+            return out;
+          },
+          "the initial atoms as PDDL text, sorted")
+      .def_property_readonly(
+          "goal",
+          [T](const TaskHandle& h) {
+            const LiftedTask& t = T(h);
+            py::list out;
+            for (const GoalLiteral& g : t.goal) {
+              out.append(py_text(literal_string(g, t)));
+            }
+            return out;
+          },
+          "the goal's literals as PDDL text, in the order written")
+      .def_property_readonly(
+          "goal_objects",
+          [T](const TaskHandle& h) {
+            const LiftedTask& t = T(h);
+            py::list out;
+            for (ObjectId o : t.goal_objects()) {
+              out.append(py_text(t.object_names[o]));
+            }
+            return out;
+          },
+          "the objects the goal names (every method keeps them)")
+      .def_property_readonly(
+          "metric_total_cost", [T](const TaskHandle& h) { return T(h).metric_total_cost; },
+          "whether the problem minimises total-cost (else each action costs 1)")
+      .def(
+          "domain_pddl", [T](const TaskHandle& h) { return py_text(write_domain(*T(h).domain)); },
+          "the domain as PDDL text that parses back to an equal domain")
+      .def(
+          "problem_pddl", [T](const TaskHandle& h) { return py_text(write_problem(T(h))); },
+          "the problem as PDDL text that parses back to an equal problem")
       .def("__repr__",
            [T](const TaskHandle& h) {
              const LiftedTask& t = T(h);
-             return str(fmt::format("<flax.Task {} (domain {}): {} objects, {} actions, {} goal "
-                                    "literals>",
-                                    t.problem_name, t.domain->name, t.num_objects(),
-                                    t.domain->actions.size(), t.goal.size()));
+             return py_text(
+                 fmt::format("<flax.Task {} (domain {}): {} objects, {} actions, {} goal "
+                             "literals>",
+                             t.problem_name, t.domain->name, t.num_objects(),
+                             t.domain->actions.size(), t.goal.size()));
            })
       .def(py::pickle(
           [T](const TaskHandle& h) {
-            return py::make_tuple(str(write_domain(*T(h).domain)), str(write_problem(T(h))),
-                                  str(h.domain_label), str(h.problem_label));
+            return py::make_tuple(py_text(write_domain(*T(h).domain)), py_text(write_problem(T(h))),
+                                  py_text(h.domain_label), py_text(h.problem_label));
           },
           [](const py::tuple& state) {
             if (state.size() != 4) throw std::runtime_error("flax.Task: bad pickle state");
@@ -541,8 +560,8 @@ void bind_planning(py::module_& m) {
       py::arg("memory_limit_mb"), py::arg("node_limit"), py::arg("seed"), py::arg("model"),
       py::arg("relax_rules"), py::arg("comp_rules"), py::arg("fallback"),
       "Runs a method on a task with the GIL released; returns a dict (see flax.plan).");
-  m.def("validate", &validate_binding, py::arg("task"), py::arg("plan_text"),
-        py::arg("plan_label"), "Validates an IPC plan; a None text reads the file it names.");
+  m.def("validate", &validate_binding, py::arg("task"), py::arg("plan_text"), py::arg("plan_label"),
+        "Validates an IPC plan; a None text reads the file it names.");
   m.def("score", &score_binding, py::arg("task"), py::arg("model"),
         "(model path used, [(object, score)]); an empty model picks the shipped default.");
   m.def("methods", &method_names);
