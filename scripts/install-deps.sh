@@ -5,6 +5,7 @@ packages=(build-essential g++ cmake ninja-build clang libclang-rt-14-dev
           libgtest-dev libgmock-dev libbenchmark-dev
           libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev libcairo2-dev pkg-config
           zlib1g-dev  # flax report reads gzipped results
+          python3-dev pybind11-dev  # the Python module (python/, docs/python.md)
           chromium    # tests/cli_mazenamo opens the HTML plan player headless
           dpkg-dev file)  # cpack -G DEB: dpkg-shlibdeps computes Depends, file finds the binaries
 missing=()
