@@ -165,12 +165,54 @@ struct ObjectMark {
   ObjectSet set = ObjectSet::kPruned;
 };
 
+// What a plan did, for pictures: where the robot and every movable box stood in each state the
+// plan visits (states[0] the initial one), by object.
+struct PlanTrace {
+  struct Box {
+    std::string name;             // the task's object
+    bool light = false;           // light (can be lifted) or heavy
+    std::vector<int> cells;       // per state; -1 while the robot holds it
+    std::vector<bool> stacked;    // per state: a light box on a heavy one
+    // Whether it ever left its first cell (held counts as having left).
+    bool moved() const;
+  };
+  std::vector<int> robot;         // the robot's cell per state
+  std::vector<Box> boxes;         // every heavy and light box, in object order
+};
+
+// The trace of a valid plan; FlaxError(kInvalidPlan) as plan_states() for an inapplicable step.
+PlanTrace trace_plan(const LiftedTask& task, const Plan& plan);
+
+// One attempt of a method's run (a step of `flax plan --stats-json`), for the player's overlay.
+struct OverlayStep {
+  std::string label;                                        // "step 2: ploi, 17 objects, ..."
+  std::vector<std::pair<std::string, ObjectSet>> objects;   // kept objects; the rest are pruned
+};
+
 struct RenderOptions {
   int cell_pixels = 32;
   // With marks: pruned cells and boxes are washed out, the others framed in their set's colour
   // (colors::kSetKept, kSetRoughPlan, kSetRule), and a legend is drawn under the maze.
   std::vector<ObjectMark> marks;
+  // With a trace (images of a plan's final state): the robot's path from its start, every box
+  // that moved drawn where it started (dashed) with an arrow along its way to where it ended,
+  // and a legend of these under the maze.
+  const PlanTrace* trace = nullptr;
+  // Drawn above the maze when not empty (images only; the player uses it as its heading).
+  std::string title;
+  // The player only: an object-set overlay per attempt, chosen with a selector; needs `trace`
+  // to follow the boxes as they move. `overlay_step` is the one shown first (0-based).
+  std::vector<OverlayStep> overlay;
+  int overlay_step = 0;
 };
+
+// Where the parts of an image lie, in pixels: the title band, the maze, the legends.
+struct PictureLayout {
+  int width = 0, height = 0;
+  int maze_top = 0;     // the maze's top row; cell (r, c) starts at (c * px, maze_top + r * px)
+  int legend_top = 0;   // below the maze
+};
+PictureLayout picture_layout(const Map& map, const RenderOptions& options);
 
 // Marks for every cell and obstacle of a MazeNamo task, from object names and their sets; an
 // object `sets` does not name is pruned. Throws FlaxError(kBadInput) for a name the task lacks.
@@ -208,6 +250,8 @@ inline constexpr uint32_t kRobot = 0xff0000;
 inline constexpr uint32_t kSetKept = 0x00e5ff;       // cyan: goal or GNN score
 inline constexpr uint32_t kSetRoughPlan = 0xff40ff;  // magenta: the rough plan
 inline constexpr uint32_t kSetRule = 0xff9100;       // orange: a complementary rule
+inline constexpr uint32_t kPath = 0xff6060;          // the robot's path
+inline constexpr uint32_t kHeavyMove = 0x4d94ff;     // a heavy box's way (blue lifted off black)
 }  // namespace colors
 
 }  // namespace flax::mazenamo

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "flax/bench.hpp"
 #include "flax/errors.hpp"
 
@@ -44,14 +45,9 @@ struct BenchArgs {
 };
 
 double parse_seconds(const std::string& text, const std::string& what) {
-  try {
-    size_t used = 0;
-    double value = std::stod(text, &used);
-    if (used == text.size() && value > 0) return value;
-  } catch (const std::exception&) {
-  }
-  throw FlaxError(ExitCode::kUsage, "flax bench: " + what + ": expected seconds > 0, got \"" +
-                                        text + "\"");
+  Parsed<double> parsed = parse_duration(text);
+  if (!parsed.value) throw FlaxError(ExitCode::kUsage, "flax bench: " + what + ": " + parsed.error);
+  return *parsed.value;
 }
 
 std::vector<std::string> split_words(const std::string& text) {
@@ -101,10 +97,11 @@ int run(const BenchArgs& args) {
   for (const std::string& entry : args.budgets) {
     auto eq = entry.rfind('=');
     if (eq == std::string::npos || eq == 0) {
-      throw FlaxError(ExitCode::kUsage, "flax bench: --budget " + entry + ": expected DIR=SECONDS");
+      throw FlaxError(ExitCode::kUsage, "flax bench: --budget " + shown(entry) +
+                                            ": expected DIR=DURATION");
     }
     budgets.emplace_back(entry.substr(0, eq),
-                         parse_seconds(entry.substr(eq + 1), "--budget " + entry));
+                         parse_seconds(entry.substr(eq + 1), "--budget"));
   }
   std::vector<bool> budget_used(budgets.size(), false);
   std::vector<bench::Suite> suites;
@@ -213,19 +210,26 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--model-pattern", args->model_pattern,
                  "Model of each seed, {seed} replaced (e.g. models/mazenamo_seed{seed}.json); "
                  "default: the planner's shipped model of each seed (flax plan --seed S)");
-  app.add_option("--time-limit", args->time_limit, "Budget per run in seconds, every suite");
+  app.add_option("--time-limit", args->time_limit,
+                 "Budget per run, every suite: 30, 30s, 5m, 1h (seconds without a unit)")
+      ->transform(Duration());
   app.add_option("--budget", args->budgets,
-                 "DIR=SECONDS, budget of one suite (default by maze size: 10x10 5, 12x12 20, "
-                 "15x15 40)");
+                 "DIR=DURATION, budget of one suite (default by maze size: 10x10 5s, 12x12 20s, "
+                 "15x15 40s)");
   app.add_option("--domain", args->domain, "Domain file (default: each suite's domain.pddl)");
   app.add_option("--first", args->first, "Only the first N tasks of each suite (natural order)");
   app.add_option("--out", args->out, "Results file (JSON Lines; appended, resumed)")->required();
   app.add_option("--jobs", args->jobs, "Runs at a time (default: the cores)");
   app.add_option("--shard", args->shard, "i/N: run only the i-th of N shares of the rows (0-based)");
-  app.add_option("--memory-limit", args->memory_mb, "Address-space cap per run in MB; 0 = none")
+  app.add_option("--memory-limit", args->memory_mb,
+                 "Cap on each run's address space (virtual memory, RLIMIT_AS, the same as flax "
+                 "plan --memory-limit): 512M, 4G, or MiB without a unit; 0: none (sanitizer "
+                 "builds need 0)")
+      ->transform(MemorySize())
       ->default_val(4096);
   app.add_option("--grace", args->grace,
-                 "Seconds past the budget before a run is killed (default 3)");
+                 "Time past the budget before a run is killed (default 3s)")
+      ->transform(Duration(true));
   app.add_option("--keep-plans", args->keep_plans, "Copy valid plans to DIR/suite/method/seedS/");
   app.add_option("--planner-command", args->planner_command,
                  "Run this instead of `flax plan` (words; {domain} {problem} {method} {budget} "

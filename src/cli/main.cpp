@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "flax/errors.hpp"
 
 namespace flax::cli {
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
   CLI::App app{"flax: fast task planning with neuro-symbolic relaxation"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "flax 0.1.0");
+  // Before the subcommands are added: they copy it. Usage errors are one line, exit 2.
+  app.failure_message(flax::cli::one_line_failure);
 
   // Registration order depends on link order; sort so that --help is stable.
   auto& registry = flax::cli::commands();

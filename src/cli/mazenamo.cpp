@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "flax/errors.hpp"
 #include "flax/mazenamo.hpp"
 #include "methods/dataset_builder.hpp"
@@ -50,7 +51,23 @@ struct GenerateArgs {
 
 int run_generate(GenerateArgs& args) {
   if (!args.thresholds.empty()) {
-    args.options.thresholds = parse_list<double, 3>(args.thresholds, "--thresholds");
+    // Durations like every other time option: "0.5,2,10" or "0.5s,2s,10s".
+    std::istringstream in(args.thresholds);
+    std::string item;
+    size_t count = 0;
+    while (std::getline(in, item, ',')) {
+      Parsed<double> parsed = parse_duration(item);
+      if (!parsed.value) {
+        throw FlaxError(ExitCode::kUsage, "flax mazenamo generate: --thresholds: " + parsed.error);
+      }
+      if (count < 3) args.options.thresholds[count] = *parsed.value;
+      ++count;
+    }
+    if (count != 3) {
+      throw FlaxError(ExitCode::kUsage,
+                      "flax mazenamo generate: --thresholds expects 3 comma-separated durations, "
+                      "got \"" + shown(args.thresholds) + "\"");
+    }
   }
   if (!args.quota.empty()) args.options.quota = parse_list<int64_t, 4>(args.quota, "--quota");
   methods::DatasetSummary summary = methods::build_dataset(args.options, &std::cerr);
@@ -99,12 +116,17 @@ std::function<int()> setup(CLI::App& app) {
                 "write the mazes to DIR/generated without solving or sorting them");
   gen->add_option("--jobs", o.jobs, "worker threads")->default_val(2);
   gen->add_option("--thresholds", generate->thresholds,
-                  "solve-time level boundaries a,b,c in seconds (easy < a <= medium < b <= hard "
+                  "solve-time level boundaries a,b,c, durations (easy < a <= medium < b <= hard "
                   "< c <= expert)");
   gen->add_option("--quota", generate->quota,
                   "tasks to keep per level e,m,h,x (-1: unlimited; default 300,200,100,100)");
-  gen->add_option("--cap", o.cap_seconds, "solve-time cap in seconds; slower mazes are too hard");
-  gen->add_option("--min-time", o.min_seconds, "solve time below which a maze is trivial");
+  gen->add_option("--cap", o.cap_seconds,
+                  "solve-time cap (30, 30s, 2m; seconds without a unit); slower mazes are too "
+                  "hard")
+      ->transform(Duration());
+  gen->add_option("--min-time", o.min_seconds,
+                  "solve time below which a maze is trivial (0.01, 0.5s, 0)")
+      ->transform(Duration(true));
   gen->add_option("--engine", o.engine, "search engine")->default_val("lama-first");
   gen->add_flag("--quiet", o.quiet, "no progress lines on stderr");
 
@@ -141,7 +163,9 @@ std::function<int()> setup(CLI::App& app) {
   time_app->add_option("tasks", timing->tasks, "PDDL problems or map files")->required();
   time_app->add_option("--domain", timing->domain, "PDDL domain (default: the built-in one)");
   time_app->add_option("--engine", timing->engine, "search engine")->default_val("lama-first");
-  time_app->add_option("--cap", timing->cap, "seconds per task")->default_val(60);
+  time_app->add_option("--cap", timing->cap, "time per task (60, 60s, 1m)")
+      ->transform(Duration())
+      ->default_val(60);
 
   return [generate, gen, show, show_app, convert, convert_app, timing, time_app]() -> int {
     if (gen->parsed()) return run_generate(*generate);

@@ -9,6 +9,8 @@
 // limit), 22 out of memory, 23 out of time, 33/34 bad or unsupported input, 35 internal error
 // (e.g. a plan the validator rejects: it is never printed).
 #include <fmt/format.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -20,6 +22,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "flax/deadline.hpp"
 #include "flax/errors.hpp"
 #include "flax/ground_task.hpp"
@@ -87,6 +90,8 @@ struct MethodInputs {
   Method method = Method::kPure;
   std::optional<ImportanceModel> model;
   std::string model_path;
+  std::string relax_path, comp_path;  // the rule files loaded, "" when none
+  std::string defaulted_to_pure;      // why no --method became pure rather than flax
   std::optional<RelaxationRules> relaxation;
   std::optional<ComplementaryRules> complementary;
 };
@@ -110,6 +115,16 @@ MethodInputs method_inputs(const PlanOptions& options, const LiftedTask& task) {
   if (options.method.empty()) {
     bool shipped = !model_path.empty() && !relax_path.empty() && !comp_path.empty();
     inputs.method = shipped ? Method::kFlax : Method::kPure;
+    if (!shipped) {
+      std::vector<std::string> missing;
+      if (model_path.empty()) {
+        missing.push_back("model (data/" + default_model_name(domain, 0) + ")");
+      }
+      if (relax_path.empty()) missing.push_back("relaxation rules");
+      if (comp_path.empty()) missing.push_back("complementary rules");
+      inputs.defaulted_to_pure =
+          fmt::format("domain '{}' has no {}, so not flax", domain, fmt::join(missing, " and no "));
+    }
   } else {
     inputs.method = parse_method(options.method);
   }
@@ -129,10 +144,12 @@ MethodInputs method_inputs(const PlanOptions& options, const LiftedTask& task) {
   if (m == Method::kPloiRelax || m == Method::kFlax) {
     require(relax_path, "relaxation rules", "--relax-rules");
     inputs.relaxation = RelaxationRules::load(relax_path, *task.domain);
+    inputs.relax_path = relax_path;
   }
   if (m == Method::kPloiComp || m == Method::kFlax) {
     require(comp_path, "complementary rules", "--comp-rules");
     inputs.complementary = ComplementaryRules::load(comp_path, *task.domain);
+    inputs.comp_path = comp_path;
   }
   return inputs;
 }
@@ -290,6 +307,93 @@ void print_statistics(const PlanOutcome& outcome, double total_seconds) {
   std::fputs(text.c_str(), stderr);
 }
 
+std::string limit_text(double seconds) {
+  return std::isinf(seconds) ? "none" : fmt::format("{} s", seconds);
+}
+
+// The header line: what this call plans with, before it starts.
+void print_header(const PlanOptions& options, const MethodInputs& inputs) {
+  std::string method = to_string(inputs.method);
+  if (!inputs.defaulted_to_pure.empty()) {
+    method += " (the full task: " + inputs.defaulted_to_pure + ")";
+  }
+  std::vector<std::string> rules;
+  if (!inputs.relax_path.empty()) rules.push_back(inputs.relax_path);
+  if (!inputs.comp_path.empty()) rules.push_back(inputs.comp_path);
+  fmt::print(stderr,
+             "flax plan: method {}; model {}; rules {}; search {}; time limit {}; memory limit "
+             "{}\n",
+             method, inputs.model_path.empty() ? "none" : inputs.model_path,
+             rules.empty() ? "none" : fmt::format("{}", fmt::join(rules, ", ")), options.engine,
+             limit_text(options.time_limit),
+             options.memory_limit_mb > 0
+                 ? fmt::format("{} MB of address space", options.memory_limit_mb)
+                 : "none");
+}
+
+// The result line, printed by every call that got as far as planning, --quiet or not.
+void print_result(const PlanOptions& options, const PlanOutcome& outcome, int objects_total,
+                  double total_seconds) {
+  std::string text = fmt::format("flax plan: {} after {:.3f} s", outcome.status, total_seconds);
+  if (outcome.status == "time-limit") text += " (limit " + limit_text(options.time_limit) + ")";
+  if (outcome.status == "memory-limit" && options.memory_limit_mb > 0) {
+    text += fmt::format(" (limit {} MB)", options.memory_limit_mb);
+  }
+  auto step_text = [&](size_t i) {
+    const StepReport& step = outcome.steps[i];
+    std::string where = fmt::format("step {} of {} ({}", i + 1, outcome.steps.size(), step.step);
+    if (step.threshold) where += fmt::format(", threshold {:.4f}", *step.threshold);
+    return where + fmt::format(") with {} of {} objects kept", step.objects, objects_total);
+  };
+  if (outcome.plan) {
+    text += fmt::format(": plan length {}, cost {}", outcome.plan->steps.size(), outcome.plan_cost);
+    for (size_t i = outcome.steps.size(); i-- > 0;) {
+      if (outcome.steps[i].status == SearchStatus::kSolved && outcome.steps[i].plan_valid_on_full) {
+        text += ", found by " + step_text(i);
+        break;
+      }
+    }
+  } else {
+    text += ": no plan";
+    if (!outcome.steps.empty()) text += "; last " + step_text(outcome.steps.size() - 1);
+    if (!outcome.detail.empty()) text += "; " + outcome.detail;
+  }
+  fmt::print(stderr, "{}\n", text);
+}
+
+// --memory-limit caps the address space, as Fast Downward's driver does (RLIMIT_AS), so that
+// `flax plan` and `flax bench` (which sets the same limit on each run) mean the same thing. An
+// allocation past it fails: search reports it as memory-limit, anything else as out of memory;
+// both exit 22.
+void cap_address_space(int64_t megabytes) {
+  if (megabytes <= 0) return;
+#if defined(__SANITIZE_ADDRESS__)
+  // Sanitizer builds reserve terabytes of shadow memory: only the search's resident-set check
+  // (MethodOptions::memory_limit_mb) applies there.
+  return;
+#else
+  struct rlimit limit {};
+  if (getrlimit(RLIMIT_AS, &limit) != 0) return;
+  rlim_t bytes = static_cast<rlim_t>(megabytes) << 20;
+  if (limit.rlim_max != RLIM_INFINITY && limit.rlim_max < bytes) bytes = limit.rlim_max;
+  if (limit.rlim_cur != RLIM_INFINITY && limit.rlim_cur < bytes) return;  // already tighter
+  long pages = 0;
+  if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(statm, "%ld", &pages) != 1) pages = 0;
+    std::fclose(statm);
+  }
+  const int64_t used_mb = (static_cast<int64_t>(pages) * sysconf(_SC_PAGESIZE)) >> 20;
+  if (used_mb >= megabytes) {
+    throw FlaxError(ExitCode::kOutOfMemory,
+                    fmt::format("flax plan: --memory-limit {} MB is below the {} MB of address "
+                                "space the process uses before planning",
+                                megabytes, used_mb));
+  }
+  limit.rlim_cur = bytes;
+  setrlimit(RLIMIT_AS, &limit);
+#endif
+}
+
 int run_plan(const PlanOptions& options) {
   const auto start = Clock::now();
   const Deadline deadline = Deadline::in_seconds(options.time_limit);
@@ -304,8 +408,10 @@ int run_plan(const PlanOptions& options) {
       throw FlaxError(ExitCode::kUsage, "flax plan: unknown --search '" + options.engine +
                                             "' (expected one of: " + fmt::format("{}", fmt::join(engines, ", ")) + ")");
     }
-    task = load_task(options.domain, options.problem);
+    task = load_task_arg("flax plan", options.domain, options.problem);
     const MethodInputs inputs = method_inputs(options, *task);
+    if (!options.quiet) print_header(options, inputs);
+    cap_address_space(options.memory_limit_mb);
     outcome = plan_with_method(*task, options, inputs, deadline);
   } catch (const FlaxError& error) {
     if (!options.stats_json.empty()) {
@@ -331,6 +437,7 @@ int run_plan(const PlanOptions& options) {
   }
   if (options.explain) print_explanation(outcome, *task);
   if (!options.quiet) print_statistics(outcome, total_seconds);
+  print_result(options, outcome, task->num_objects(), total_seconds);
   if (!options.stats_json.empty()) {
     write_text_file(options.stats_json,
                     stats_json(options, outcome, &*task, total_seconds).dump(2) + "\n");
@@ -340,22 +447,28 @@ int run_plan(const PlanOptions& options) {
 
 std::function<int()> setup(CLI::App& app) {
   auto options = std::make_shared<PlanOptions>();
-  app.add_option("domain", options->domain, "PDDL domain file")->required();
-  app.add_option("problem", options->problem, "PDDL problem file")->required();
+  app.add_option("domain", options->domain, "PDDL domain file (- reads standard input)")
+      ->required();
+  app.add_option("problem", options->problem, "PDDL problem file (- reads standard input)")
+      ->required();
   app.add_option("--search", options->engine,
                  "lama-first (default), gbfs-ff, astar-lmcut, astar-blind or astar-hmax");
   app.add_option("--time-limit", options->time_limit,
-                 "seconds for the whole call (parsing, grounding, search)")
-      ->check(CLI::PositiveNumber);
+                 "for the whole call (parsing, grounding, search): 30, 30s, 5m, 1h, 0.5 "
+                 "(seconds without a unit); exit 23 when it runs out")
+      ->transform(Duration());
   app.add_option("--memory-limit", options->memory_limit_mb,
-                 "MB of resident memory; search stops with exit 22 beyond it")
-      ->check(CLI::NonNegativeNumber);
+                 "cap on the process's address space (virtual memory, RLIMIT_AS, as Fast "
+                 "Downward and flax bench --memory-limit): 512M, 4G, or MiB without a unit; "
+                 "0: none; exit 22 when reached")
+      ->transform(MemorySize());
   app.add_option("--node-limit", options->node_limit, "maximum expansions (exit 12 when reached)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--plan-file", options->plan_file, "write the plan here instead of stdout");
   app.add_option("--stats-json", options->stats_json,
                  "write statistics as JSON (docs/stats-json.md)");
-  app.add_flag("-q,--quiet", options->quiet, "no statistics on stderr");
+  app.add_flag("-q,--quiet", options->quiet,
+               "on stderr only the result line (no header line, no statistics)");
   app.add_option("--method", options->method,
                  "flax, ploi, ploi+comp, ploi+relax or pure (default: flax where the domain ships "
                  "a model and rules, else pure; docs/methods.md)");
@@ -373,6 +486,8 @@ std::function<int()> setup(CLI::App& app) {
   app.add_flag("--explain", options->explain,
                "per step: object count, what was added and why, time, planner status");
   app.footer(
+      "On stderr: a header line (method, model, rules, limits), the statistics, and one result "
+      "line (status, time, the step that found the plan and the objects it kept). "
       "Methods: see docs/methods.md. "
       "Exit codes: 0 plan found, 11 proven unsolvable, 12 stopped without proof (exhausted or "
       "node limit), 22 out of memory, 23 out of time, 33 malformed input, 34 unsupported PDDL, "

@@ -2,15 +2,19 @@
 //
 // TASK is a PDDL problem (against --domain or the built-in MazeNamo domain) or a map file. The
 // extension of --out picks PNG, SVG or, for .html, the interactive plan player. With --plan,
-// images show the final state, the player shows every step, and --frames DIR writes one image
-// per state. Frames come from the validator's simulation, so an invalid plan is an error (exit 1)
-// naming the first inapplicable step. --sets STATS.json draws the object sets of a method's
-// run (`flax plan --stats-json`) over the maze, like the paper's importance-set figure.
+// images show the final state with the robot's path, the boxes it moved (from, dashed, with an
+// arrow to where they ended), a legend and a title (task, method, plan length); the player
+// shows every step, and --frames DIR writes one image per state. Frames come from the
+// validator's simulation, so an invalid plan is an error (exit 1, as `flax validate`) naming the
+// first inapplicable step. --sets STATS.json draws the object sets of a method's
+// run (`flax plan --stats-json`) over the maze, like the paper's importance-set figure; the player
+// shows them for every step of the run, one at a time.
 #include <fmt/format.h>
 
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
@@ -22,7 +26,7 @@ namespace flax::cli {
 namespace {
 
 struct RenderArgs {
-  std::string task, domain, plan, out, frames, frame_format = "png", sets;
+  std::string task, domain, plan, out, frames, frame_format = "png", sets, method;
   int cell = 32;
   int step = 0;  // with --sets: the sets as of this step (1-based); 0: the last before a fallback
 };
@@ -31,6 +35,19 @@ mazenamo::ObjectSet set_from_reason(const std::string& reason) {
   if (reason.rfind("rough plan", 0) == 0) return mazenamo::ObjectSet::kRoughPlan;
   if (reason.rfind("rule", 0) == 0) return mazenamo::ObjectSet::kRule;
   return mazenamo::ObjectSet::kKept;  // "goal", "score ..."
+}
+
+// The step (0-based) read_sets() shows by default: the last one before a fallback.
+int default_sets_step(const std::string& path) {
+  std::ifstream in(path);
+  const nlohmann::json stats = nlohmann::json::parse(in, nullptr, false);
+  if (stats.is_discarded() || !stats.contains("steps") || !stats["steps"].is_array()) return 0;
+  const nlohmann::json& steps = stats["steps"];
+  for (size_t i = 1; i < steps.size(); ++i) {
+    const std::string name = steps[i].value("step", "");
+    if (name == "full" || name == "fallback") return static_cast<int>(i) - 1;
+  }
+  return steps.empty() ? 0 : static_cast<int>(steps.size()) - 1;
 }
 
 // The objects of a run's steps up to `step`, each with the set that first brought it in.
@@ -81,6 +98,38 @@ std::vector<std::pair<std::string, mazenamo::ObjectSet>> read_sets(const std::st
   return sets;
 }
 
+// Every step of a run for the player's overlay: the objects as of that step and a label.
+std::vector<mazenamo::OverlayStep> read_overlay(const std::string& path) {
+  std::ifstream in(path);
+  const nlohmann::json stats = nlohmann::json::parse(in, nullptr, false);
+  std::vector<mazenamo::OverlayStep> overlay;
+  if (stats.is_discarded() || !stats.contains("steps")) return overlay;  // read_sets said why
+  const nlohmann::json& steps = stats["steps"];
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const nlohmann::json& step = steps[i];
+    std::string label = fmt::format("step {} of {}: {}", i + 1, steps.size(),
+                                    step.value("step", std::string("?")));
+    if (step.contains("threshold") && step["threshold"].is_number()) {
+      label += fmt::format(", threshold {:.4f}", step["threshold"].get<double>());
+    }
+    label += fmt::format(", {} objects, {}", step.value("objects", 0),
+                         step.value("status", std::string("?")));
+    overlay.push_back({label, read_sets(path, static_cast<int>(i) + 1)});
+  }
+  return overlay;
+}
+
+// The method that made the plan, for the title: --method, else the stats file's.
+std::string plan_method(const RenderArgs& args) {
+  if (!args.method.empty() || args.sets.empty()) return args.method;
+  std::ifstream in(args.sets);
+  const nlohmann::json stats = nlohmann::json::parse(in, nullptr, false);
+  if (stats.is_object() && stats.contains("method") && stats["method"].is_string()) {
+    return stats["method"].get<std::string>();
+  }
+  return "";
+}
+
 int run_render(const RenderArgs& args) {
   if (args.out.empty() && args.frames.empty()) {
     throw FlaxError(ExitCode::kUsage, "nothing to do: give --out FILE and/or --frames DIR");
@@ -88,21 +137,44 @@ int run_render(const RenderArgs& args) {
   LiftedTask task = mazenamo::load_task_or_map(args.task, args.domain);
   std::vector<mazenamo::Map> states;
   std::vector<std::string> actions;
+  std::optional<mazenamo::PlanTrace> trace;
   if (args.plan.empty()) {
     states.push_back(mazenamo::map_from_task(task));
   } else {
     Plan plan = load_plan(args.plan, task);
     states = mazenamo::plan_states(task, plan);
+    trace = mazenamo::trace_plan(task, plan);
     for (const PlanStep& step : plan.steps) actions.push_back(step_string(step, task));
   }
   mazenamo::RenderOptions options;
   options.cell_pixels = args.cell;
   if (!args.sets.empty()) options.marks = mazenamo::object_marks(task, read_sets(args.sets, args.step));
+  // Frames show single states; the picture of a whole plan gets its trace and a title.
+  const mazenamo::RenderOptions frame_options = options;
+  if (trace) {
+    options.trace = &*trace;
+    const std::string method = plan_method(args);
+    options.title = fmt::format("{}{}: plan length {}",
+                                std::filesystem::path(args.task).filename().string(),
+                                method.empty() ? "" : ", " + method, actions.size());
+  }
   if (!args.out.empty()) {
     std::string ext = std::filesystem::path(args.out).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".html" || ext == ".htm") {
-      std::string title = std::filesystem::path(args.task).filename().string();
+      std::string title = options.title.empty()
+                              ? std::filesystem::path(args.task).filename().string()
+                              : options.title;
+      // The overlay follows the boxes through the states: it needs a trace, even of no plan.
+      const mazenamo::PlanTrace still = trace ? *trace : mazenamo::trace_plan(task, Plan{});
+      if (!args.sets.empty()) {
+        options.trace = &still;
+        options.overlay = read_overlay(args.sets);
+        for (const mazenamo::OverlayStep& step : options.overlay) {
+          mazenamo::object_marks(task, step.objects);  // refuses names the task lacks (33)
+        }
+        options.overlay_step = args.step > 0 ? args.step - 1 : default_sets_step(args.sets);
+      }
       std::string page = mazenamo::render_html(states, actions, title, options);
       std::ofstream out(args.out, std::ios::binary | std::ios::trunc);
       out << page;
@@ -112,7 +184,7 @@ int run_render(const RenderArgs& args) {
     }
   }
   if (!args.frames.empty()) {
-    auto paths = mazenamo::render_frames(states, args.frames, args.frame_format, options);
+    auto paths = mazenamo::render_frames(states, args.frames, args.frame_format, frame_options);
     fmt::print("wrote {} frames to {}\n", paths.size(), args.frames);
   }
   return 0;
@@ -131,8 +203,11 @@ std::function<int()> setup(CLI::App& app) {
                  "stats JSON of a flax plan run: draw its object sets (kept, rough plan, rule, "
                  "pruned) over the maze");
   app.add_option("--step", args->step,
-                 "with --sets: the sets as of step N (default: the last step before a fallback)")
+                 "with --sets: the sets as of step N (default: the last step before a fallback); "
+                 "the player opens on it and can show every step")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--method", args->method,
+                 "the method that made the plan, for the title (default: the --sets file's)");
   return [args] { return run_render(*args); };
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "flax/errors.hpp"
 #include "flax/learn.hpp"
 #include "flax/methods.hpp"
@@ -25,7 +26,7 @@ struct ScoreOptions {
 };
 
 int run_score(const ScoreOptions& options) {
-  const LiftedTask task = load_task(options.domain, options.problem);
+  const LiftedTask task = load_task_arg("flax score", options.domain, options.problem);
   std::string model_path = options.model;
   if (model_path.empty()) {
     const auto found = default_model_path(task.domain->name);
@@ -49,8 +50,10 @@ int run_score(const ScoreOptions& options) {
 
 std::function<int()> setup(CLI::App& app) {
   auto options = std::make_shared<ScoreOptions>();
-  app.add_option("domain", options->domain, "PDDL domain file")->required();
-  app.add_option("problem", options->problem, "PDDL problem file")->required();
+  app.add_option("domain", options->domain, "PDDL domain file (- reads standard input)")
+      ->required();
+  app.add_option("problem", options->problem, "PDDL problem file (- reads standard input)")
+      ->required();
   app.add_option("--model", options->model,
                  "importance model (JSON); default: the shipped data/models/<domain>.json");
   app.footer("Prints one line per object: its name and its importance score in [0, 1].");

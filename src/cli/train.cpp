@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "flax/errors.hpp"
 #include "flax/learn.hpp"
 #include "flax/methods.hpp"
@@ -173,7 +174,9 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--batch-size", options->batch_size, "graphs per batch (default 16)");
   app.add_option("--learning-rate", options->learning_rate, "Adam's learning rate (default 1e-3)");
   app.add_option("--time-cap", options->time_cap,
-                 "seconds per task for the astar-lmcut labels (default 120; 10 with --evaluate)");
+                 "time per task for the astar-lmcut labels: 120, 2m, 0.5 ... (default 120s; 10s "
+                 "with --evaluate)")
+      ->transform(Duration());
   app.add_option("--label-cache", options->label_cache,
                  "label cache directory (default $XDG_CACHE_HOME/flax/labels)");
   app.add_flag("--no-label-cache", options->no_label_cache, "neither read nor write label caches");

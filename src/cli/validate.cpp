@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "flax/errors.hpp"
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
@@ -23,8 +24,10 @@ struct ValidateOptions {
 };
 
 int run_validate(const ValidateOptions& options) {
-  const LiftedTask task = load_task(options.domain, options.problem);
-  const Plan plan = load_plan(options.plan, task);
+  at_most_one_stdin("flax validate", {options.domain, options.problem, options.plan});
+  const LiftedTask task = load_task_arg("flax validate", options.domain, options.problem);
+  const Plan plan = options.plan == "-" ? parse_plan(read_input("-"), "<stdin>", task)
+                                        : load_plan(options.plan, task);
   const ValidationResult result = validate(task, plan);
   if (result.valid) {
     if (!options.quiet) fmt::print("valid, cost {}\n", result.cost);
@@ -49,9 +52,13 @@ int run_validate(const ValidateOptions& options) {
 
 std::function<int()> setup(CLI::App& app) {
   auto options = std::make_shared<ValidateOptions>();
-  app.add_option("domain", options->domain, "PDDL domain file")->required();
-  app.add_option("problem", options->problem, "PDDL problem file")->required();
-  app.add_option("plan", options->plan, "plan in the IPC format, one (action arg ...) per line")
+  app.add_option("domain", options->domain, "PDDL domain file (- reads standard input)")
+      ->required();
+  app.add_option("problem", options->problem, "PDDL problem file (- reads standard input)")
+      ->required();
+  app.add_option("plan", options->plan,
+                 "plan in the IPC format, one (action arg ...) per line (- reads standard input; "
+                 "one of the three files at most)")
       ->required();
   app.add_flag("-q,--quiet", options->quiet, "print nothing; the exit code alone tells");
   app.footer(

@@ -1,8 +1,10 @@
 // The self-contained HTML plan player: the plan's states as embedded JSON and a small canvas
 // renderer with render.cpp's colours and geometry. No external resources, so the file plays
 // offline and from file:// URLs.
+#include <algorithm>
 #include <cstdio>
 #include <string>
+#include <unordered_map>
 
 #include "flax/errors.hpp"
 #include "flax/mazenamo.hpp"
@@ -84,6 +86,11 @@ constexpr const char* kPage = R"HTML(<!DOCTYPE html>
   button { font: inherit; min-width: 2.5em; }
   #slider { flex: 1 1 200px; }
   #action { padding: 0 8px 8px; font-family: monospace; white-space: pre-wrap; }
+  #overlay-controls { padding: 0 8px 8px; display: flex; gap: 6px; align-items: center;
+                      flex-wrap: wrap; }
+  #overlay-controls[hidden] { display: none; }
+  .key { border: 3px solid; padding: 0 4px; }
+  .key.pruned { border-color: #5a5a5a; background: #5a5a5a; }
 </style>
 </head>
 <body>
@@ -96,6 +103,14 @@ constexpr const char* kPage = R"HTML(<!DOCTYPE html>
   <button id="last" title="last step (End)">&#x25B6;|</button>
   <input id="slider" type="range" min="0" value="0" step="1">
   <span id="counter"></span>
+</div>
+<div id="overlay-controls" hidden>
+  <label for="sets">object sets of</label>
+  <select id="sets"></select>
+  <span class="key" style="border-color:%KEPT%">kept</span>
+  <span class="key" style="border-color:%ROUGH%">rough plan</span>
+  <span class="key" style="border-color:%RULE%">rule</span>
+  <span class="key pruned">pruned</span>
 </div>
 <div id="action"></div>
 <script id="plan-data" type="application/json">%DATA%</script>
@@ -142,6 +157,9 @@ constexpr const char* kPage = R"HTML(<!DOCTYPE html>
       ctx.moveTo(0, i * px + 0.5); ctx.lineTo(n * px, i * px + 0.5);
     }
     ctx.stroke();
+  }
+  // Last, over any overlay: the robot and what it holds.
+  function drawRobot(state) {
     var cx = (state.robot % n + 0.5) * px, cy = (Math.floor(state.robot / n) + 0.5) * px;
     ctx.save();
     ctx.translate(cx, cy);
@@ -158,9 +176,46 @@ constexpr const char* kPage = R"HTML(<!DOCTYPE html>
       ctx.strokeRect(cx - h, cy - h, 2 * h, 2 * h);
     }
   }
+  // The object sets of one attempt of the run (data.overlay), over the state on screen: pruned
+  // cells and boxes washed out, kept ones framed in their set's colour; boxes where they stand
+  // now. Mirrors render.cpp's draw_marks.
+  var overlay = data.overlay || null, setIndex = overlay ? overlay.initial : 0;
+  var setColor = { k: C.kept, r: C.rough, u: C.rule };
+  function mark(x, y, side, code, width) {
+    if (code === "p") {
+      ctx.fillStyle = "rgba(0,0,0," + (width === null ? "0.55" : "0.6") + ")";
+      ctx.fillRect(x, y, side, side);
+      return;
+    }
+    var w = Math.max(1.5, px / (width === null ? 14 : 10));
+    ctx.strokeStyle = setColor[code]; ctx.lineWidth = w;
+    ctx.strokeRect(x + w / 2, y + w / 2, side - w, side - w);
+  }
+  function drawOverlay() {
+    if (!overlay) return;
+    var sets = overlay.steps[setIndex];
+    for (var cell = 0; cell < n * n; ++cell) {
+      var code = sets.cells.charAt(cell);
+      if (code === "-") continue;
+      var x = (cell % n) * px, y = Math.floor(cell / n) * px;
+      if (code === "p") mark(x + 1, y + 1, px - 1, code, null);
+      else mark(x + 0.06 * px, y + 0.06 * px, px * 0.88, code, null);
+    }
+    for (var b = 0; b < overlay.boxes.length; ++b) {
+      var box = overlay.boxes[b], at = box.cells[step];
+      if (at < 0) continue;
+      var stacked = box.stacked.charAt(step) === "1";
+      var inset = stacked ? %STACKED% : (box.light ? %LIGHT% : %HEAVY%);
+      var lift = stacked ? %LIFT% * px : 0;
+      mark((at % n) * px + inset * px - lift, Math.floor(at / n) * px + inset * px - lift,
+           px * (1 - 2 * inset), sets.boxes.charAt(b), 1);
+    }
+  }
   function show(i) {
     step = Math.max(0, Math.min(last, i));
     draw(data.states[step]);
+    drawOverlay();
+    drawRobot(data.states[step]);
     slider.value = String(step);
     document.getElementById("counter").textContent = "step " + step + " / " + last;
     var text = step === 0 ? "initial state" : "after " + data.actions[step - 1];
@@ -183,6 +238,25 @@ constexpr const char* kPage = R"HTML(<!DOCTYPE html>
     var match = /step=(\d+)/.exec(window.location.hash);
     return match ? parseInt(match[1], 10) : 0;
   }
+  // #set=N (1-based) opens the sets of attempt N.
+  function setFromHash() {
+    var match = /set=(\d+)/.exec(window.location.hash);
+    if (!overlay || !match) return;
+    setIndex = Math.max(0, Math.min(overlay.steps.length - 1, parseInt(match[1], 10) - 1));
+    document.getElementById("sets").value = String(setIndex);
+  }
+  if (overlay) {
+    var select = document.getElementById("sets");
+    for (var s = 0; s < overlay.steps.length; ++s) {
+      var option = document.createElement("option");
+      option.value = String(s);
+      option.textContent = overlay.steps[s].label;
+      select.appendChild(option);
+    }
+    select.value = String(setIndex);
+    select.onchange = function () { setIndex = parseInt(select.value, 10); show(step); };
+    document.getElementById("overlay-controls").hidden = false;
+  }
   playButton.onclick = function () { if (timer === null) play(); else pause(); };
   document.getElementById("first").onclick = function () { pause(); show(0); };
   document.getElementById("last").onclick = function () { pause(); show(last); };
@@ -196,13 +270,76 @@ constexpr const char* kPage = R"HTML(<!DOCTYPE html>
     else if (e.key === "Home") { pause(); show(0); }
     else if (e.key === "End") { pause(); show(last); }
   });
-  window.addEventListener("hashchange", function () { pause(); show(stepFromHash()); });
+  window.addEventListener("hashchange", function () {
+    pause(); setFromHash(); show(stepFromHash());
+  });
+  setFromHash();
   show(stepFromHash());
 })();
 </script>
 </body>
 </html>
 )HTML";
+
+char set_code(ObjectSet set) {
+  switch (set) {
+    case ObjectSet::kKept: return 'k';
+    case ObjectSet::kRoughPlan: return 'r';
+    case ObjectSet::kRule: return 'u';
+    case ObjectSet::kPruned: break;
+  }
+  return 'p';
+}
+
+// "overlay": the movable boxes' positions per state (from the trace) and, per attempt, a set
+// code per cell (every cell p{k} of a MazeNamo task is an object) and per box.
+void append_overlay(std::string* data, const Map& first, size_t num_states,
+                    const RenderOptions& options) {
+  if (options.trace == nullptr || options.trace->robot.size() != num_states) {
+    throw FlaxError(ExitCode::kInternal, "render_html: an overlay needs the plan's trace");
+  }
+  const PlanTrace& trace = *options.trace;
+  const int cells = first.size * first.size;
+  std::unordered_map<std::string, int> box_index;
+  for (size_t b = 0; b < trace.boxes.size(); ++b) {
+    box_index[trace.boxes[b].name] = static_cast<int>(b);
+  }
+  const int initial =
+      std::clamp(options.overlay_step, 0, static_cast<int>(options.overlay.size()) - 1);
+  *data += ",\"overlay\":{\"initial\":" + std::to_string(initial) + ",\"boxes\":[";
+  for (size_t b = 0; b < trace.boxes.size(); ++b) {
+    const PlanTrace::Box& box = trace.boxes[b];
+    if (b > 0) *data += ',';
+    *data += "{\"light\":" + std::string(box.light ? "true" : "false") + ",\"cells\":[";
+    for (size_t s = 0; s < box.cells.size(); ++s) {
+      if (s > 0) *data += ',';
+      *data += std::to_string(box.cells[s]);
+    }
+    *data += "],\"stacked\":\"";
+    for (bool stacked : box.stacked) *data += stacked ? '1' : '0';
+    *data += "\"}";
+  }
+  *data += "],\"steps\":[";
+  for (size_t i = 0; i < options.overlay.size(); ++i) {
+    const OverlayStep& step = options.overlay[i];
+    std::string cell_codes(static_cast<size_t>(cells), 'p');
+    std::string box_codes(trace.boxes.size(), 'p');
+    for (const auto& [name, set] : step.objects) {
+      if (auto it = box_index.find(name); it != box_index.end()) {
+        box_codes[static_cast<size_t>(it->second)] = set_code(set);
+      } else if (name.size() > 1 && name[0] == 'p' &&
+                 name.find_first_not_of("0123456789", 1) == std::string::npos) {
+        const int cell = std::stoi(name.substr(1));
+        if (cell < cells) cell_codes[static_cast<size_t>(cell)] = set_code(set);
+      }
+    }
+    if (i > 0) *data += ',';
+    *data += "{\"label\":";
+    append_json_string(data, step.label);
+    *data += ",\"cells\":\"" + cell_codes + "\",\"boxes\":\"" + box_codes + "\"}";
+  }
+  *data += "]}";
+}
 
 void replace_all(std::string* text, const std::string& key, const std::string& value) {
   for (size_t pos = text->find(key); pos != std::string::npos;
@@ -235,7 +372,9 @@ std::string render_html(const std::vector<Map>& states, const std::vector<std::s
           hex_color(colors::kGridLine) + "\",\"wall\":\"" + hex_color(colors::kWall) +
           "\",\"heavy\":\"" + hex_color(colors::kHeavy) + "\",\"light\":\"" +
           hex_color(colors::kLight) + "\",\"goal\":\"" + hex_color(colors::kGoal) +
-          "\",\"robot\":\"" + hex_color(colors::kRobot) + "\"}";
+          "\",\"robot\":\"" + hex_color(colors::kRobot) + "\",\"kept\":\"" +
+          hex_color(colors::kSetKept) + "\",\"rough\":\"" + hex_color(colors::kSetRoughPlan) +
+          "\",\"rule\":\"" + hex_color(colors::kSetRule) + "\"}";
   data += ",\"states\":[";
   for (size_t i = 0; i < states.size(); ++i) {
     const Map& state = states[i];
@@ -251,7 +390,9 @@ std::string render_html(const std::vector<Map>& states, const std::vector<std::s
     if (i > 0) data += ',';
     append_json_string(&data, actions[i]);
   }
-  data += "]}";
+  data += "]";
+  if (!options.overlay.empty()) append_overlay(&data, first, states.size(), options);
+  data += "}";
 
   std::string page = kPage;
   replace_all(&page, "%TITLE%", html_escape(title));
@@ -260,6 +401,9 @@ std::string render_html(const std::vector<Map>& states, const std::vector<std::s
   replace_all(&page, "%STACKED%", std::to_string(kStackedLightInset));
   replace_all(&page, "%LIFT%", std::to_string(kStackLift));
   replace_all(&page, "%HELD%", std::to_string(kHeldBoxHalf));
+  replace_all(&page, "%KEPT%", hex_color(colors::kSetKept));
+  replace_all(&page, "%ROUGH%", hex_color(colors::kSetRoughPlan));
+  replace_all(&page, "%RULE%", hex_color(colors::kSetRule));
   replace_all(&page, "%DATA%", data);  // last: the data may contain any of the keys above
   return page;
 }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "flax/mazenamo.hpp"
@@ -300,6 +301,170 @@ TEST_F(FlaxMazenamo, PlayerShowsTheMazeInChromium) {
   EXPECT_EQ(png.cell(17, px), mazenamo::colors::kLight);
   EXPECT_EQ(png.cell(17, px, 0.82, 0.82), mazenamo::colors::kHeavy);
   EXPECT_EQ(png.cell(16, px), mazenamo::colors::kRobot);
+}
+
+// The picture of a whole plan: a title band, the final state, the robot's path from a ring on
+// its start, every moved box dashed where it started with an arrow to where it ended, a legend.
+TEST_F(FlaxMazenamo, PlanPictureShowsPathMovesLegendAndTitle) {
+  const int px = 32;
+  ASSERT_EQ(flax("render " + quote(kTask) + " --plan " + quote(kPlan) + " --method flax --out " +
+                 quote(path("plan.png")) + " --cell 32"),
+            0)
+      << err_;
+  const LiftedTask task = mazenamo::load_task_or_map(kTask);
+  const Plan plan = load_plan(kPlan, task);
+  const mazenamo::PlanTrace trace = mazenamo::trace_plan(task, plan);
+  const std::vector<mazenamo::Map> states = mazenamo::plan_states(task, plan);
+  mazenamo::RenderOptions options;
+  options.cell_pixels = px;
+  options.trace = &trace;
+  options.title = "x";
+  const mazenamo::PictureLayout layout = mazenamo::picture_layout(states.back(), options);
+  Png png(path("plan.png"));
+  ASSERT_TRUE(png.ok());
+  ASSERT_EQ(png.width(), layout.width);
+  ASSERT_GT(layout.maze_top, 0);
+  auto at = [&](double col, double row) {
+    return png.pixel(static_cast<int>(col * px), layout.maze_top + static_cast<int>(row * px));
+  };
+  // The title: white band with dark text in it.
+  EXPECT_EQ(png.pixel(1, 1), 0xffffffu);
+  int dark = 0;
+  for (int y = 0; y < layout.maze_top; ++y) {
+    for (int x = 0; x < layout.width; ++x) dark += png.pixel(x, y) == 0x000000;
+  }
+  EXPECT_GT(dark, 50) << "title text";
+  // The maze below it: the final state's walls and goal where the map has them.
+  const mazenamo::Map& end = states.back();
+  EXPECT_EQ(at(0.5, 0.5), mazenamo::colors::kWall);
+  EXPECT_EQ(at(end.col(end.goal) + 0.9, end.row(end.goal) + 0.9), mazenamo::colors::kGoal);
+  // The ring on the robot's start.
+  const int start = trace.robot.front();
+  EXPECT_EQ(at(end.col(start) + 0.5 + 0.22, end.row(start) + 0.5), mazenamo::colors::kPath);
+  // The path: between most consecutive cells of the robot's way the line shows (arrows of boxes
+  // may cross it).
+  std::vector<int> way;
+  for (int cell : trace.robot) {
+    if (way.empty() || way.back() != cell) way.push_back(cell);
+  }
+  ASSERT_GT(way.size(), 3u);
+  int on_path = 0;
+  for (size_t i = 0; i + 1 < way.size(); ++i) {
+    const double col = (end.col(way[i]) + end.col(way[i + 1])) / 2.0 + 0.5;
+    const double row = (end.row(way[i]) + end.row(way[i + 1])) / 2.0 + 0.5;
+    on_path += at(col, row) == mazenamo::colors::kPath;
+  }
+  EXPECT_GE(on_path * 10, static_cast<int>(way.size() - 1) * 6) << on_path << " of " << way.size();
+  // Every moved box: its colour on its dashed outline where it started, and its arrowhead on
+  // the cell where it ended.
+  int moved = 0;
+  for (const mazenamo::PlanTrace::Box& box : trace.boxes) {
+    if (!box.moved()) continue;
+    ++moved;
+    const uint32_t color = box.light ? mazenamo::colors::kLight : mazenamo::colors::kHeavyMove;
+    const int from = box.cells.front();
+    const double inset = box.light ? 0.28 : 0.10;
+    int outline = 0;
+    for (int x = 0; x < px; ++x) {
+      outline += png.pixel(end.col(from) * px + x,
+                           layout.maze_top + end.row(from) * px +
+                               static_cast<int>(inset * px + std::max(1.5, px / 14.0) / 2)) ==
+                 color;
+    }
+    EXPECT_GT(outline, 3) << box.name << " dashed at its start";
+    std::vector<int> cells;
+    for (int cell : box.cells) {
+      if (cell >= 0 && (cells.empty() || cells.back() != cell)) cells.push_back(cell);
+    }
+    if (box.cells.back() < 0) cells.push_back(trace.robot.back());
+    ASSERT_GE(cells.size(), 2u) << box.name;
+    const int to = cells.back(), before = cells[cells.size() - 2];
+    // A point inside the head, a fifth of a cell back from its tip.
+    const double col = end.col(to) + 0.5 - 0.2 * (end.col(to) - end.col(before) > 0 ? 1 :
+                                                  end.col(to) - end.col(before) < 0 ? -1 : 0);
+    const double row = end.row(to) + 0.5 - 0.2 * (end.row(to) - end.row(before) > 0 ? 1 :
+                                                  end.row(to) - end.row(before) < 0 ? -1 : 0);
+    EXPECT_EQ(at(col, row), color) << box.name << " arrow ends on cell " << to;
+  }
+  EXPECT_GE(moved, 2);
+  // The legend under the maze: the path's colour and text.
+  int legend_path = 0, legend_text = 0;
+  for (int y = layout.legend_top; y < layout.height; ++y) {
+    for (int x = 0; x < layout.width; ++x) {
+      legend_path += png.pixel(x, y) == mazenamo::colors::kPath;
+      legend_text += png.pixel(x, y) == 0x000000;
+    }
+  }
+  EXPECT_GT(legend_path, 20);
+  EXPECT_GT(legend_text, 50);
+  // SVG: the same picture, the same size.
+  ASSERT_EQ(flax("render " + quote(kTask) + " --plan " + quote(kPlan) + " --out " +
+                 quote(path("plan.svg")) + " --cell 32"),
+            0)
+      << err_;
+  EXPECT_NE(slurp(path("plan.svg")).find("height=\"" + std::to_string(layout.height)),
+            std::string::npos);
+}
+
+// The player with --sets: a selector over the run's steps; each step's sets drawn over the
+// state on screen. A light box pruned in step 1 and kept later is washed out with #set=1 and
+// plain with the later step.
+TEST_F(FlaxMazenamo, PlayerShowsTheObjectSetsOfEveryStepInChromium) {
+  if (std::system("command -v chromium >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh installs it)";
+  }
+  const std::string domain = std::string(FLAX_SOURCE_DIR) + "/data/domains/mazenamo.pddl";
+  ASSERT_EQ(flax("plan " + quote(domain) + " " + quote(kTask) + " --method flax --quiet "
+                 "--stats-json " + quote(path("s.json")) + " --plan-file " + quote(path("p.plan"))),
+            0)
+      << err_;
+  ASSERT_EQ(flax("render " + quote(kTask) + " --plan " + quote(path("p.plan")) + " --sets " +
+                 quote(path("s.json")) + " --out " + quote(path("player.html")) + " --cell 32"),
+            0)
+      << err_;
+  const std::string page = slurp(path("player.html"));
+  EXPECT_NE(page.find("\"overlay\""), std::string::npos);
+  EXPECT_NE(page.find("step 1 of "), std::string::npos) << "the steps' labels";
+  const nlohmann::json stats = nlohmann::json::parse(slurp(path("s.json")));
+  const mazenamo::Map map = mazenamo::map_from_task(mazenamo::load_task_or_map(kTask));
+  auto added_in = [&](const std::string& name) {
+    for (size_t i = 0; i < stats["steps"].size(); ++i) {
+      for (const auto& added : stats["steps"][i]["added"]) {
+        if (added["name"] == name) return static_cast<int>(i) + 1;
+      }
+    }
+    return 0;
+  };
+  int cell = -1, step = 0;
+  for (int c = 0; c < map.size * map.size && cell < 0; ++c) {
+    const int added = added_in("o" + std::to_string(c + 1));
+    if (map.cells[c] == mazenamo::Terrain::kLight && added > 1) cell = c, step = added;
+  }
+  ASSERT_GE(cell, 0) << "a light box kept after step 1";
+  auto shoot = [&](const std::string& hash, const std::string& name) {
+    fs::create_directories(dir_ / ("profile-" + name));
+    const std::string command =
+        "timeout 60 chromium --headless --no-sandbox --disable-gpu --disable-quic "
+        "--no-first-run --disable-background-networking --disable-component-update "
+        "--disable-sync --hide-scrollbars --force-device-scale-factor=1 --user-data-dir=" +
+        quote(path("profile-" + name)) + " --screenshot=" + quote(path(name)) +
+        " --window-size=400,520 " + quote("file://" + path("player.html") + hash) +
+        " >/dev/null 2>&1";
+    return std::system(command.c_str()) == 0;
+  };
+  ASSERT_TRUE(shoot("#step=0&set=1", "set1.png"));
+  ASSERT_TRUE(shoot("#step=0&set=" + std::to_string(step), "setk.png"));
+  Png first(path("set1.png")), later(path("setk.png"));
+  ASSERT_TRUE(first.ok() && later.ok());
+  const int px = 32;
+  const uint32_t washed = first.cell(cell, px);
+  EXPECT_NE(washed, mazenamo::colors::kLight);
+  EXPECT_LT((washed >> 16) & 0xff, 0x80u) << std::hex << washed;  // yellow under 60% black
+  EXPECT_GT((washed >> 16) & 0xff, 0x40u) << std::hex << washed;
+  EXPECT_EQ(later.cell(cell, px), mazenamo::colors::kLight);
+  // The goal cell is in every set (a goal object): framed in the kept colour.
+  EXPECT_EQ(first.cell(map.goal, px, 0.1, 0.5), mazenamo::colors::kSetKept);
+  EXPECT_EQ(later.cell(map.goal, px, 0.1, 0.5), mazenamo::colors::kSetKept);
 }
 
 }  // namespace
