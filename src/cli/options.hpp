@@ -157,6 +157,22 @@ inline CLI::Validator MemorySize() {
       "SIZE", "size");
 }
 
+// A whole number 0 .. `max` (counts, limits, seeds, step numbers). CLI11's own range checks
+// print their bound in full (a 300-digit DBL_MAX) and let an overflowing integer through.
+inline CLI::Validator WholeNumber(int64_t max) {
+  return CLI::Validator(
+      [max](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 19 &&
+                            text.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits || std::stoll(text) > max) {
+          return "\"" + shown(text) + "\": expected a whole number from 0 to " +
+                 std::to_string(max);
+        }
+        return "";
+      },
+      "", "whole number");
+}
+
 // One line for any command-line error: "flax plan: --time-limit: ...; see flax plan --help".
 inline std::string one_line_failure(const CLI::App* app, const CLI::Error& error) {
   std::string command = "flax";

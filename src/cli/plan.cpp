@@ -463,7 +463,7 @@ std::function<int()> setup(CLI::App& app) {
                  "0: none; exit 22 when reached")
       ->transform(MemorySize());
   app.add_option("--node-limit", options->node_limit, "maximum expansions (exit 12 when reached)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(WholeNumber(std::numeric_limits<int64_t>::max() / 2));
   app.add_option("--plan-file", options->plan_file, "write the plan here instead of stdout");
   app.add_option("--stats-json", options->stats_json,
                  "write statistics as JSON (docs/stats-json.md)");
@@ -476,7 +476,7 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--seed", options->seed,
                  "training seed of the shipped model to use: 0 (default) is data/models/DOMAIN.json, "
                  "S > 0 is data/models/DOMAIN_seedS.json; ignored with --model")
-      ->check(CLI::NonNegativeNumber);
+      ->check(WholeNumber(std::numeric_limits<int>::max()));
   app.add_option("--relax-rules", options->relax_rules,
                  "relaxation rules (default: data/rules/DOMAIN_relaxation_rules_1.json)");
   app.add_option("--comp-rules", options->comp_rules,

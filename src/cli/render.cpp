@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "flax/errors.hpp"
 #include "flax/mazenamo.hpp"
 #include "flax/plan.hpp"
@@ -205,7 +206,7 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--step", args->step,
                  "with --sets: the sets as of step N (default: the last step before a fallback); "
                  "the player opens on it and can show every step")
-      ->check(CLI::NonNegativeNumber);
+      ->check(WholeNumber(1'000'000));
   app.add_option("--method", args->method,
                  "the method that made the plan, for the title (default: the --sets file's)");
   return [args] { return run_render(*args); };

@@ -156,8 +156,9 @@ double legend_height(const RenderOptions& options) {
   return options.marks.empty() ? 0.0 : std::max(18.0, 0.9 * options.cell_pixels);
 }
 
+// Whole pixels, so that the maze below the title stays on the pixel grid (exact colours).
 double band_height(const RenderOptions& options) {
-  return std::max(20.0, 0.8 * options.cell_pixels);
+  return std::floor(std::max(20.0, 0.8 * options.cell_pixels));
 }
 
 double title_height(const RenderOptions& options) {
@@ -166,7 +167,8 @@ double title_height(const RenderOptions& options) {
 
 // Two lines: the robot's path, the moved boxes.
 double trace_legend_height(const RenderOptions& options) {
-  return options.trace == nullptr ? 0.0 : 2 * std::max(16.0, 0.6 * options.cell_pixels);
+  return options.trace == nullptr ? 0.0
+                                  : 2 * std::floor(std::max(16.0, 0.6 * options.cell_pixels));
 }
 
 // Selects a font size at most `size` at which `text` fits in `width`.
@@ -280,9 +282,11 @@ void draw_trace(cairo_t* cr, const Map& map, const PlanTrace& trace, double px) 
   }
   for (const PlanTrace::Box& box : trace.boxes) {
     if (!box.moved()) continue;
+    // A held box travels with the robot.
     std::vector<int> way = box.cells;
-    // A box still held at the end ends where the robot is.
-    if (way.back() < 0) way.back() = trace.robot.back();
+    for (size_t s = 0; s < way.size(); ++s) {
+      if (way[s] < 0) way[s] = trace.robot[s];
+    }
     draw_way(cr, map, way, px, box.light ? colors::kLight : colors::kHeavyMove,
              std::max(1.5, px / 14), true);
   }

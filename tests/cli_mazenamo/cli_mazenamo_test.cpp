@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -327,11 +328,16 @@ TEST_F(FlaxMazenamo, PlanPictureShowsPathMovesLegendAndTitle) {
   auto at = [&](double col, double row) {
     return png.pixel(static_cast<int>(col * px), layout.maze_top + static_cast<int>(row * px));
   };
+  // Text is antialiased: count dark grey as ink.
+  auto ink = [&](int x, int y) {
+    const uint32_t p = png.pixel(x, y);
+    return ((p >> 16) & 0xff) < 0x60 && ((p >> 8) & 0xff) < 0x60 && (p & 0xff) < 0x60;
+  };
   // The title: white band with dark text in it.
   EXPECT_EQ(png.pixel(1, 1), 0xffffffu);
   int dark = 0;
   for (int y = 0; y < layout.maze_top; ++y) {
-    for (int x = 0; x < layout.width; ++x) dark += png.pixel(x, y) == 0x000000;
+    for (int x = 0; x < layout.width; ++x) dark += ink(x, y);
   }
   EXPECT_GT(dark, 50) << "title text";
   // The maze below it: the final state's walls and goal where the map has them.
@@ -341,22 +347,43 @@ TEST_F(FlaxMazenamo, PlanPictureShowsPathMovesLegendAndTitle) {
   // The ring on the robot's start.
   const int start = trace.robot.front();
   EXPECT_EQ(at(end.col(start) + 0.5 + 0.22, end.row(start) + 0.5), mazenamo::colors::kPath);
-  // The path: between most consecutive cells of the robot's way the line shows (arrows of boxes
-  // may cross it).
+  // The path: the line shows between consecutive cells of the robot's way, except where a box's
+  // arrow runs over it (the robot walks behind the boxes it pushes and carries).
+  std::set<int> box_cells;
+  for (const mazenamo::PlanTrace::Box& box : trace.boxes) {
+    if (!box.moved()) continue;
+    for (size_t i = 0; i < box.cells.size(); ++i) {
+      box_cells.insert(box.cells[i] < 0 ? trace.robot[i] : box.cells[i]);  // held: with the robot
+    }
+  }
   std::vector<int> way;
   for (int cell : trace.robot) {
     if (way.empty() || way.back() != cell) way.push_back(cell);
   }
   ASSERT_GT(way.size(), 3u);
-  int on_path = 0;
+  int open = 0, on_path = 0;
   for (size_t i = 0; i + 1 < way.size(); ++i) {
+    if (box_cells.count(way[i]) || box_cells.count(way[i + 1])) continue;
     const double col = (end.col(way[i]) + end.col(way[i + 1])) / 2.0 + 0.5;
     const double row = (end.row(way[i]) + end.row(way[i + 1])) / 2.0 + 0.5;
+    ++open;
     on_path += at(col, row) == mazenamo::colors::kPath;
   }
-  EXPECT_GE(on_path * 10, static_cast<int>(way.size() - 1) * 6) << on_path << " of " << way.size();
+  EXPECT_GE(open, 1);
+  EXPECT_EQ(on_path, open);
   // Every moved box: its colour on its dashed outline where it started, and its arrowhead on
-  // the cell where it ended.
+  // the cell where it ended (the colour of a box ending there: a light box placed on a moved
+  // heavy one shares its cell).
+  auto end_colors = [&](int cell) {
+    std::set<uint32_t> found;
+    for (const mazenamo::PlanTrace::Box& box : trace.boxes) {
+      const int last = box.cells.back() < 0 ? trace.robot.back() : box.cells.back();
+      if (box.moved() && last == cell) {
+        found.insert(box.light ? mazenamo::colors::kLight : mazenamo::colors::kHeavyMove);
+      }
+    }
+    return found;
+  };
   int moved = 0;
   for (const mazenamo::PlanTrace::Box& box : trace.boxes) {
     if (!box.moved()) continue;
@@ -373,18 +400,19 @@ TEST_F(FlaxMazenamo, PlanPictureShowsPathMovesLegendAndTitle) {
     }
     EXPECT_GT(outline, 3) << box.name << " dashed at its start";
     std::vector<int> cells;
-    for (int cell : box.cells) {
-      if (cell >= 0 && (cells.empty() || cells.back() != cell)) cells.push_back(cell);
+    for (size_t i = 0; i < box.cells.size(); ++i) {
+      const int cell = box.cells[i] < 0 ? trace.robot[i] : box.cells[i];
+      if (cells.empty() || cells.back() != cell) cells.push_back(cell);
     }
-    if (box.cells.back() < 0) cells.push_back(trace.robot.back());
     ASSERT_GE(cells.size(), 2u) << box.name;
+    if (box.cells.back() < 0) continue;  // held at the end: the robot is drawn over the head
     const int to = cells.back(), before = cells[cells.size() - 2];
     // A point inside the head, a fifth of a cell back from its tip.
     const double col = end.col(to) + 0.5 - 0.2 * (end.col(to) - end.col(before) > 0 ? 1 :
                                                   end.col(to) - end.col(before) < 0 ? -1 : 0);
     const double row = end.row(to) + 0.5 - 0.2 * (end.row(to) - end.row(before) > 0 ? 1 :
                                                   end.row(to) - end.row(before) < 0 ? -1 : 0);
-    EXPECT_EQ(at(col, row), color) << box.name << " arrow ends on cell " << to;
+    EXPECT_EQ(end_colors(to).count(at(col, row)), 1u) << box.name << " arrow ends on cell " << to;
   }
   EXPECT_GE(moved, 2);
   // The legend under the maze: the path's colour and text.
@@ -392,7 +420,7 @@ TEST_F(FlaxMazenamo, PlanPictureShowsPathMovesLegendAndTitle) {
   for (int y = layout.legend_top; y < layout.height; ++y) {
     for (int x = 0; x < layout.width; ++x) {
       legend_path += png.pixel(x, y) == mazenamo::colors::kPath;
-      legend_text += png.pixel(x, y) == 0x000000;
+      legend_text += ink(x, y);
     }
   }
   EXPECT_GT(legend_path, 20);
@@ -457,11 +485,16 @@ TEST_F(FlaxMazenamo, PlayerShowsTheObjectSetsOfEveryStepInChromium) {
   Png first(path("set1.png")), later(path("setk.png"));
   ASSERT_TRUE(first.ok() && later.ok());
   const int px = 32;
-  const uint32_t washed = first.cell(cell, px);
-  EXPECT_NE(washed, mazenamo::colors::kLight);
-  EXPECT_LT((washed >> 16) & 0xff, 0x80u) << std::hex << washed;  // yellow under 60% black
-  EXPECT_GT((washed >> 16) & 0xff, 0x40u) << std::hex << washed;
-  EXPECT_EQ(later.cell(cell, px), mazenamo::colors::kLight);
+  // Pruned in step 1: under its cell's wash and its own (yellow at 45% of 40%); kept later: its
+  // own wash gone, framed in the kept colour.
+  const uint32_t washed = first.cell(cell, px), kept = later.cell(cell, px);
+  EXPECT_EQ(washed & 0xff, 0u) << std::hex << washed;
+  EXPECT_EQ((washed >> 16) & 0xff, (washed >> 8) & 0xff) << std::hex << washed;
+  EXPECT_LT((washed >> 16) & 0xff, 0x40u) << std::hex << washed;
+  EXPECT_GT((washed >> 16) & 0xff, 0x20u) << std::hex << washed;
+  EXPECT_GT((kept >> 16) & 0xff, ((washed >> 16) & 0xff) + 0x30) << std::hex << kept;
+  EXPECT_EQ(later.cell(cell, px, 0.33, 0.5), mazenamo::colors::kSetKept);
+  EXPECT_NE(first.cell(cell, px, 0.33, 0.5), mazenamo::colors::kSetKept);
   // The goal cell is in every set (a goal object): framed in the kept colour.
   EXPECT_EQ(first.cell(map.goal, px, 0.1, 0.5), mazenamo::colors::kSetKept);
   EXPECT_EQ(later.cell(map.goal, px, 0.1, 0.5), mazenamo::colors::kSetKept);

@@ -125,6 +125,13 @@ TEST_F(Units, PlanTakesDurationsAndSizes) {
   ExpectUsage("plan " + task + " --memory-limit " + std::string(300, '9'), "out of range");
   ExpectUsage("plan " + task + " --memory-limit 99999999999999999999999999", "out of range");
   ExpectUsage("plan " + task + " --no-such-option", "--no-such-option");
+  // Counts: no 300-digit bound in the message, no silent overflow.
+  ExpectUsage("plan " + task + " --node-limit -5", "expected a whole number");
+  ExpectUsage("plan " + task + " --node-limit 99999999999999999999999", "--node-limit");
+  ExpectUsage("plan " + task + " --seed -1", "--seed");
+  ExpectUsage("render " + quote(source("data/examples/mazenamo_10x10.pddl")) + " --out " +
+                  quote(path("x.png")) + " --step -1",
+              "--step");
 }
 
 TEST_F(Units, BenchBudgetsAndMemoryCap) {
