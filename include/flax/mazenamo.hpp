@@ -199,10 +199,10 @@ struct RenderOptions {
   // and a legend of these under the maze.
   const PlanTrace* trace = nullptr;
   // Drawn above the maze when not empty (images only; the player uses it as its heading).
-  std::string title;
+  std::string title{};
   // The player only: an object-set overlay per attempt, chosen with a selector; needs `trace`
   // to follow the boxes as they move. `overlay_step` is the one shown first (0-based).
-  std::vector<OverlayStep> overlay;
+  std::vector<OverlayStep> overlay{};
   int overlay_step = 0;
 };
 

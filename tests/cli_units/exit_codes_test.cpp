@@ -149,7 +149,7 @@ TEST_F(ExitCodes, EveryDocumentedCodeComesOutOfTheBinary) {
       {"bench", 33, "bench --suite " + quote(path("no-suite")) + " --method pure --out " +
                         quote(path("r3.jsonl"))},
       // Interrupted (SIGINT or SIGTERM): the rows done so far stay, the run can be resumed.
-      {"bench", 130, "bench" + suite + quote(path("r4.jsonl")) + sleeper + " & pid=$!; sleep 1; "
+      {"bench", 130, "bench" + suite + quote(path("r4.jsonl")) + sleeper + " & pid=$!; sleep 2; "
                      "kill -TERM $pid; wait $pid"},
       {"report", 0, "report " + quote(path("r1.jsonl"))},
       {"report", 2, "report " + quote(path("r1.jsonl")) + " --format xml"},

@@ -139,9 +139,12 @@ TEST_F(PlanLines, DashReadsTheDomainOrTheProblemFromStandardInput) {
   EXPECT_EQ(scored.out, flax("score " + quote(kDomain) + " " + quote(kTask)).out);
 }
 
+// (Sanitizer builds cannot cap the address space; their search's resident-set check stops at
+// once instead: exit 22 either way.)
 TEST_F(PlanLines, MemoryLimitBelowWhatThePlannerNeedsIsExit22) {
-  const Result run = flax("plan " + quote(kDomain) + " " + quote(kTask) + " --memory-limit 1M "
-                       "--stats-json " + quote(path("s.json")));
+  const Result run = flax("plan " + quote(write("d.pddl", kCorridorDomain)) + " " +
+                          quote(write("p.pddl", kCorridorProblem)) + " --memory-limit 1M "
+                          "--stats-json " + quote(path("s.json")));
   EXPECT_EQ(run.code, 22) << run.err;
   const auto stats = nlohmann::json::parse(slurp(path("s.json")));
   EXPECT_EQ(stats["exit_code"], 22);
