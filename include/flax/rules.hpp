@@ -14,7 +14,7 @@
 //   stays), and then drops every atom that mentions a removed object. The goal is unchanged.
 //   "add_objects", present in some reference files, has no meaning in the reference; it is
 //   accepted only when empty.
-// - complete: one pass over the initial atoms; every condition is tested against the set given
+// - additions / complement: one pass over the initial atoms; every condition is tested against the set given
 //   (not a closure). Single-pair entries (unary markers) add their objects when the set holds
 //   none of the condition's arguments; entries with two or more pairs add the complementary
 //   arguments of every pair whose condition argument is in the set.
@@ -88,10 +88,10 @@ class ComplementaryRules {
   // The objects the rules add to `objects` (ids of `task`), each once with the name of the first
   // rule that adds it: single-pair rules first, then the others, each group in file order.
   // Objects already in the set are not listed.
-  std::vector<std::pair<ObjectId, std::string>> complete(
+  std::vector<std::pair<ObjectId, std::string>> additions(
       const LiftedTask& task, const std::vector<ObjectId>& objects) const;
 
-  // `objects` together with what complete() adds, sorted and without duplicates; restrict() the
+  // `objects` together with what additions() lists, sorted and without duplicates; restrict() the
   // task to it for Step 3's simplified task.
   std::vector<ObjectId> complement(const LiftedTask& task,
                                    const std::vector<ObjectId>& objects) const;

@@ -18,6 +18,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "flax/errors.hpp"
 #include "flax/mazenamo.hpp"
 
@@ -141,17 +142,19 @@ std::function<int()> setup(CLI::App& app) {
   plan_app->add_option("--out", plan->out, "skill file to write (JSON)")->required();
   plan_app
       ->add_option("--time-limit", plan->options.time_limit,
-                   "seconds for the whole call, all packings together")
-      ->check(CLI::PositiveNumber);
+                   "for the whole call, all packings together: 30, 30s, 5m, 1h, 0.5 (seconds "
+                   "without a unit)")
+      ->transform(Duration());
   plan_app
       ->add_option("--seed", plan->options.seed,
                    "seed of the first packing; packing k uses seed + k")
       ->default_val(0);
   plan_app
       ->add_option("--max-packings", plan->options.max_packings,
-                   "packings to try when one has no plan")
+                   "packings to try when one has no plan (1 .. 1000)")
       ->default_val(3)
-      ->check(CLI::PositiveNumber);
+      ->check(WholeNumber(1000))
+      ->check(CLI::Range(1, 1000));
   plan_app->add_option("--method", plan->options.method,
                        "flax (default), ploi, ploi+comp, ploi+relax or pure (docs/methods.md)");
   plan_app->add_option("--plan-file", plan->plan_file, "also write the symbolic plan (IPC format)");

@@ -289,7 +289,7 @@ class MethodRun {
     std::vector<AddedObject> added = std::move(pending_added_);
     pending_added_.clear();
     std::vector<ObjectId> before = set_ids();
-    for (const auto& [object, rule] : options_.complementary_rules->complete(task_, before)) {
+    for (const auto& [object, rule] : options_.complementary_rules->additions(task_, before)) {
       add(object, "rule " + rule, &added);
     }
     final_attempt(StepKind::kComplement, set_ids(), std::move(added));

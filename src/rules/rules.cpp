@@ -413,7 +413,7 @@ ComplementaryRules ComplementaryRules::load(const std::string& path, const Domai
   return parse(read_file(path), path, domain);
 }
 
-std::vector<std::pair<ObjectId, std::string>> ComplementaryRules::complete(
+std::vector<std::pair<ObjectId, std::string>> ComplementaryRules::additions(
     const LiftedTask& task, const std::vector<ObjectId>& objects) const {
   const int num_objects = task.num_objects();
   std::vector<char> in_set(num_objects, 0);
@@ -462,7 +462,7 @@ std::vector<std::pair<ObjectId, std::string>> ComplementaryRules::complete(
 std::vector<ObjectId> ComplementaryRules::complement(const LiftedTask& task,
                                                      const std::vector<ObjectId>& objects) const {
   std::vector<ObjectId> result = objects;
-  for (const auto& [object, rule] : complete(task, objects)) result.push_back(object);
+  for (const auto& [object, rule] : additions(task, objects)) result.push_back(object);
   std::sort(result.begin(), result.end());
   result.erase(std::unique(result.begin(), result.end()), result.end());
   return result;

@@ -224,7 +224,7 @@ TEST(MazeNamoComplement, ObstacleBringsItsCellAndCellBringsItsObstaclesInOnePass
 
   // A cell brings every obstacle on it; the robot on p6 is not an obstacle.
   set = ids(task, {"r", "p11", "p6"});
-  const auto added = rules.complete(task, set);
+  const auto added = rules.additions(task, set);
   Names added_names;
   for (const auto& [object, rule] : added) {
     added_names.insert(task.object_names[object]);
@@ -237,7 +237,7 @@ TEST(MazeNamoComplement, ObstacleBringsItsCellAndCellBringsItsObstaclesInOnePass
   set = ids(task, {"o1"});
   EXPECT_EQ(names_of(task, rules.complement(task, set)), (Names{"o1", "p0"}));
   // An empty set stays empty: two-pair rules need a member to start from.
-  EXPECT_TRUE(rules.complete(task, {}).empty());
+  EXPECT_TRUE(rules.additions(task, {}).empty());
 }
 
 LiftedTask logistics_problem_10() {
@@ -250,7 +250,7 @@ TEST(LogisticsComplement, SinglePairMarkersFirstThenRelationsAgainstTheSetGiven)
   const LiftedTask task = logistics_problem_10();
   const ComplementaryRules rules = ComplementaryRules::load(
       kRules + "difficultlogistics_complementary_rules.json", *task.domain);
-  const auto added = rules.complete(task, ids(task, {"pkg2_2", "l2_2"}));
+  const auto added = rules.additions(task, ids(task, {"pkg2_2", "l2_2"}));
   std::vector<std::pair<std::string, std::string>> named;
   for (const auto& [object, rule] : added) named.emplace_back(task.object_names[object], rule);
   // locked l2_1 and both key packages come first (markers the set lacks); then plane2, at l2_2,
@@ -271,13 +271,13 @@ TEST(LogisticsComplement, AMarkerTheSetAlreadyHoldsAddsNothing) {
       R"({"locked": {"cond": [[0]], "cmpl": [[0]]}})", "locked.json", logistics);
   EXPECT_EQ(names_of(task, locked.complement(task, ids(task, {"pkg2_2"}))),
             (Names{"pkg2_2", "l2_1"}));
-  EXPECT_TRUE(locked.complete(task, ids(task, {"l2_1"})).empty());
+  EXPECT_TRUE(locked.additions(task, ids(task, {"l2_1"})).empty());
   // A marker whose cond and cmpl differ: switch-for(panel, hub) brings the hub's panel when the
   // set lacks the hub... read as a single pair, cond [[1]] cmpl [[0]].
   const ComplementaryRules panel = ComplementaryRules::parse(
       R"({"switch-for": {"cond": [[1]], "cmpl": [[0]]}})", "panel.json", logistics);
   EXPECT_EQ(names_of(task, panel.complement(task, {})), Names{"l2_3"});
-  EXPECT_TRUE(panel.complete(task, ids(task, {"l2_1"})).empty());
+  EXPECT_TRUE(panel.additions(task, ids(task, {"l2_1"})).empty());
 }
 
 TEST(LogisticsRelaxation, RulesApplyInOrderEachOnTheTaskTheLastLeft) {
