@@ -54,10 +54,13 @@ function(flax_room room)
   endif()
 endfunction()
 
+# base: the primitives several rooms share (state packing, bucket queue, id hash table,
+# parallel-for); it depends on nothing of Flax.
+flax_room(base Threads::Threads)
 flax_room(pddl fmt::fmt)
 flax_room(plan flax_pddl)
-flax_room(ground flax_pddl)
-flax_room(search flax_ground Threads::Threads)
+flax_room(ground flax_pddl flax_base)
+flax_room(search flax_ground flax_base Threads::Threads)
 flax_room(learn flax_pddl Eigen3::Eigen nlohmann_json::nlohmann_json)
 flax_room(rules flax_pddl nlohmann_json::nlohmann_json)
 flax_room(mazenamo flax_pddl flax_plan PkgConfig::CAIRO nlohmann_json::nlohmann_json)
@@ -69,7 +72,7 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/src/methods/data_files.cpp PROPE
                             COMPILE_DEFINITIONS FLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_library(flax_core INTERFACE)
 target_link_libraries(flax_core INTERFACE flax_bench flax_methods flax_mazenamo flax_rules
-                      flax_learn flax_search flax_ground flax_plan flax_pddl)
+                      flax_learn flax_search flax_ground flax_plan flax_pddl flax_base)
 
 # The command: one file per subcommand.
 file(GLOB FLAX_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
