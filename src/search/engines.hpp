@@ -6,8 +6,8 @@
 //   std::bad_alloc during search is reported as kMemoryLimit, never thrown.
 // - kUnsolvable only when the open list ran empty and every pruned state was a reliable dead end
 //   (otherwise kExhausted).
-// - The heuristics may have been built on a copy of the task with other costs (LAMA's cost type
-//   "one"); the plan cost in the result always uses `task`'s costs.
+// - The heuristics may read other operator costs than the task's (CostType::kOne, LAMA's cost
+//   type "one"); g values and the plan cost in the result always use `task`'s costs.
 #pragma once
 
 #include <cstdint>

@@ -23,6 +23,15 @@ using StateId = int32_t;
 
 inline constexpr int64_t kDeadEnd = std::numeric_limits<int64_t>::max();
 
+// The operator costs a heuristic reads (Fast Downward's cost_type): the task's own (kNormal), or
+// 1 for every operator (kOne, LAMA's "one"). A view on the task, not a copy of it: the engines
+// always charge the task's own costs for g and the plan cost.
+enum class CostType { kNormal, kOne };
+
+inline int64_t operator_cost(const GroundOperator& op, CostType cost_type) {
+  return cost_type == CostType::kOne ? 1 : op.cost;
+}
+
 class Heuristic {
  public:
   virtual ~Heuristic() = default;
@@ -45,15 +54,20 @@ class Heuristic {
 };
 
 // Factories. The task must outlive the heuristic.
-std::unique_ptr<Heuristic> make_blind(const GroundTask& task);
-std::unique_ptr<Heuristic> make_hmax(const GroundTask& task);
-std::unique_ptr<Heuristic> make_hadd(const GroundTask& task);
-std::unique_ptr<Heuristic> make_hff(const GroundTask& task);
+std::unique_ptr<Heuristic> make_blind(const GroundTask& task,
+                                      CostType cost_type = CostType::kNormal);
+std::unique_ptr<Heuristic> make_hmax(const GroundTask& task,
+                                     CostType cost_type = CostType::kNormal);
+std::unique_ptr<Heuristic> make_hadd(const GroundTask& task,
+                                     CostType cost_type = CostType::kNormal);
+std::unique_ptr<Heuristic> make_hff(const GroundTask& task,
+                                    CostType cost_type = CostType::kNormal);
 // Admissible LM-cut (Helmert & Domshlak 2009).
-std::unique_ptr<Heuristic> make_lmcut(const GroundTask& task);
+std::unique_ptr<Heuristic> make_lmcut(const GroundTask& task,
+                                      CostType cost_type = CostType::kNormal);
 // LAMA's landmark count: RHW-style landmarks and orderings from the relaxed planning graph,
 // reached-landmark tracking along paths, preferred operators that achieve needed landmarks
-// (falling back to relaxed-plan operators).
+// (falling back to relaxed-plan operators). It counts landmarks, so reads no operator cost.
 std::unique_ptr<Heuristic> make_landmark_count(const GroundTask& task);
 
 }  // namespace flax::search

@@ -231,7 +231,8 @@ int64_t LandmarkGraph::num_orderings() const {
 }
 
 LandmarkGraph compute_landmarks(const GroundTask& task) {
-  const RelaxedTask r = RelaxedTask::build(task, /*artificial=*/false);
+  // Landmarks and orderings are found from the graph alone; no cost is read.
+  const RelaxedTask r = RelaxedTask::build(task, /*artificial=*/false, CostType::kNormal);
   std::vector<int32_t> initial_props;
   std::vector<uint8_t> initially_true(r.num_props, 0);
   for (size_t v = 0; v < task.initial_state.size(); ++v) {

@@ -36,7 +36,7 @@ class LandmarkCountHeuristic final : public Heuristic {
  public:
   explicit LandmarkCountHeuristic(const GroundTask& task)
       : task_(task),
-        relaxed_(RelaxedTask::build(task, /*artificial=*/false)),
+        relaxed_(RelaxedTask::build(task, /*artificial=*/false, CostType::kOne)),
         graph_(compute_landmarks(task)) {
     const int32_t n = graph_.num_landmarks();
     words_ = std::max(1, (n + 63) / 64);

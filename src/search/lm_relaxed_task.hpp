@@ -10,12 +10,17 @@
 // - With `artificial` set, two extra propositions follow the facts: true_prop (the precondition
 //   of every operator that has none, so each operator has at least one) and goal_prop, added
 //   by one extra zero-cost operator goal_op whose preconditions are the goal facts.
+// - cost[o] is the operator's cost as the heuristic sees it (CostType: the task's own, or 1),
+//   read through the view, never from a copy of the task.
+// - Used by every heuristic on the delete relaxation (h^max, h^add, h^FF through
+//   RelaxedExploration, LM-cut, the landmark generator and landmark count): one layout.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "flax/ground_task.hpp"
+#include "search/heuristic.hpp"
 
 namespace flax::search {
 
@@ -38,7 +43,7 @@ struct RelaxedTask {
   int32_t fact(int32_t var, int32_t value) const { return fact_offset[var] + value; }
   int32_t fact(const FactPair& f) const { return fact_offset[f.var] + f.value; }
 
-  static RelaxedTask build(const GroundTask& task, bool artificial) {
+  static RelaxedTask build(const GroundTask& task, bool artificial, CostType cost_type) {
     RelaxedTask r;
     r.fact_offset.resize(task.variables.size());
     for (size_t v = 0; v < task.variables.size(); ++v) {
@@ -62,7 +67,7 @@ struct RelaxedTask {
       for (const FactPair& p : op.preconditions) r.pre.push_back(r.fact(p));
       if (artificial && op.preconditions.empty()) r.pre.push_back(r.true_prop);
       for (const FactPair& e : op.effects) r.eff.push_back(r.fact(e));
-      r.cost.push_back(op.cost);
+      r.cost.push_back(operator_cost(op, cost_type));
     }
     if (artificial) {
       r.goal_op = task.num_operators();

@@ -11,11 +11,11 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <queue>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "base/bucket_queue.hpp"
 #include "search/heuristic.hpp"
 #include "search/lm_relaxed_task.hpp"
 
@@ -24,61 +24,15 @@ namespace {
 
 constexpr int64_t kInfinity = std::numeric_limits<int64_t>::max() / 4;
 
-// A monotone priority queue for integer keys: buckets for small keys, a binary heap for keys too
-// large to bucket (general action costs can make h^max large). Every heap key exceeds every
-// bucket key, so draining the buckets first keeps the order.
-class BucketQueue {
- public:
-  void push(int64_t key, int32_t item) {
-    ++size_;
-    if (key < kMaxBucketKey) {
-      auto index = static_cast<size_t>(key);
-      if (index >= buckets_.size()) buckets_.resize(index + 1);
-      buckets_[index].push_back(item);
-      if (index < current_) current_ = index;
-    } else {
-      heap_.emplace(key, item);
-    }
-  }
-
-  bool empty() const { return size_ == 0; }
-
-  std::pair<int64_t, int32_t> pop() {
-    --size_;
-    while (current_ < buckets_.size() && buckets_[current_].empty()) ++current_;
-    if (current_ < buckets_.size()) {
-      int32_t item = buckets_[current_].back();
-      buckets_[current_].pop_back();
-      return {static_cast<int64_t>(current_), item};
-    }
-    auto top = heap_.top();
-    heap_.pop();
-    return top;
-  }
-
-  void clear() {
-    for (size_t i = current_; i < buckets_.size(); ++i) buckets_[i].clear();
-    current_ = 0;
-    size_ = 0;
-    heap_ = {};
-  }
-
- private:
-  static constexpr int64_t kMaxBucketKey = 1 << 20;
-  std::vector<std::vector<int32_t>> buckets_;
-  size_t current_ = 0;
-  size_t size_ = 0;
-  std::priority_queue<std::pair<int64_t, int32_t>, std::vector<std::pair<int64_t, int32_t>>,
-                      std::greater<>>
-      heap_;
-};
+// Buckets up to 2^20: h^max keys under general action costs are rarely larger.
+using HmaxQueue = base::BucketQueue<int64_t{1} << 20>;
 
 enum Zone : uint8_t { kUnmarked = 0, kGoalZone = 1, kBeforeGoalZone = 2 };
 
 class LmCutHeuristic final : public Heuristic {
  public:
-  explicit LmCutHeuristic(const GroundTask& task)
-      : task_(task), relaxed_(RelaxedTask::build(task, /*artificial=*/true)) {
+  LmCutHeuristic(const GroundTask& task, CostType cost_type)
+      : task_(task), relaxed_(RelaxedTask::build(task, /*artificial=*/true, cost_type)) {
     const int32_t props = relaxed_.num_props;
     const int32_t ops = relaxed_.num_ops;
     cost_.resize(ops);
@@ -292,13 +246,13 @@ class LmCutHeuristic final : public Heuristic {
   std::vector<int32_t> state_props_;
   std::vector<int32_t> cut_;
   std::vector<int32_t> stack_;
-  BucketQueue queue_;
+  HmaxQueue queue_;
 };
 
 }  // namespace
 
-std::unique_ptr<Heuristic> make_lmcut(const GroundTask& task) {
-  return std::make_unique<LmCutHeuristic>(task);
+std::unique_ptr<Heuristic> make_lmcut(const GroundTask& task, CostType cost_type) {
+  return std::make_unique<LmCutHeuristic>(task, cost_type);
 }
 
 }  // namespace flax::search

@@ -1,14 +1,15 @@
 // StatePacker: a state as a few 64-bit words instead of one int per variable.
 //
-// Contract: variable v with domain size d takes max(1, ceil(log2(d))) bits. Variables never span
-// two words (first-fit packing, widest variables first), so get/set are one shift and one mask.
-// Packing is a pure function of the domain sizes, hence deterministic.
+// Contract: the layout is base::pack_variables() of the task's domain sizes (the one packing rule
+// of Flax, also behind GroundingStats::state_bytes): ceil(log2(d)) bits per variable, never
+// straddling a word, at least one word per state; get/set are one shift and one mask.
 #pragma once
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "base/state_packing.hpp"
 #include "flax/ground_task.hpp"
 
 namespace flax::search {
@@ -24,11 +25,11 @@ class StatePacker {
   int64_t bytes_per_state() const { return int64_t{num_words_} * 8; }
 
   int32_t get(const PackedWord* packed, int var) const {
-    const Slot& s = slots_[var];
+    const base::PackedSlot& s = slots_[var];
     return static_cast<int32_t>((packed[s.word] >> s.shift) & s.mask);
   }
   void set(PackedWord* packed, int var, int32_t value) const {
-    const Slot& s = slots_[var];
+    const base::PackedSlot& s = slots_[var];
     packed[s.word] = (packed[s.word] & ~(s.mask << s.shift)) |
                      (static_cast<PackedWord>(value) << s.shift);
   }
@@ -37,12 +38,7 @@ class StatePacker {
   void unpack(const PackedWord* packed, std::span<int32_t> values) const;
 
  private:
-  struct Slot {
-    int32_t word = 0;
-    int32_t shift = 0;
-    PackedWord mask = 0;
-  };
-  std::vector<Slot> slots_;
+  std::vector<base::PackedSlot> slots_;
   int num_words_ = 0;
 };
 

@@ -19,11 +19,11 @@ bool is_goal_state(const GroundTask& task, StateView state) {
 
 class BlindHeuristic final : public Heuristic {
  public:
-  explicit BlindHeuristic(const GroundTask& task) : task_(task) {
+  BlindHeuristic(const GroundTask& task, CostType cost_type) : task_(task) {
     min_cost_ = 0;
     if (!task.operators.empty()) {
       min_cost_ = std::numeric_limits<int64_t>::max();
-      for (const GroundOperator& op : task.operators) min_cost_ = std::min(min_cost_, op.cost);
+      for (const GroundOperator& op : task.operators) min_cost_ = std::min(min_cost_, operator_cost(op, cost_type));
     }
   }
   std::string name() const override { return "blind"; }
@@ -38,8 +38,8 @@ class BlindHeuristic final : public Heuristic {
 
 class CostHeuristic final : public Heuristic {
  public:
-  CostHeuristic(const GroundTask& task, RelaxedExploration::Mode mode)
-      : exploration_(task), mode_(mode) {}
+  CostHeuristic(const GroundTask& task, CostType cost_type, RelaxedExploration::Mode mode)
+      : exploration_(task, cost_type), mode_(mode) {}
   std::string name() const override {
     return mode_ == RelaxedExploration::Mode::kMax ? "hmax" : "hadd";
   }
@@ -57,8 +57,8 @@ class CostHeuristic final : public Heuristic {
 // once. Preferred operators: relaxed-plan operators applicable in the state.
 class FFHeuristic final : public Heuristic {
  public:
-  explicit FFHeuristic(const GroundTask& task)
-      : exploration_(task),
+  FFHeuristic(const GroundTask& task, CostType cost_type)
+      : exploration_(task, cost_type),
         fact_mark_(exploration_.num_facts(), 0),
         op_mark_(exploration_.num_operators(), 0) {
     stack_.reserve(exploration_.num_facts());
@@ -110,17 +110,17 @@ class FFHeuristic final : public Heuristic {
 
 }  // namespace
 
-std::unique_ptr<Heuristic> make_blind(const GroundTask& task) {
-  return std::make_unique<BlindHeuristic>(task);
+std::unique_ptr<Heuristic> make_blind(const GroundTask& task, CostType cost_type) {
+  return std::make_unique<BlindHeuristic>(task, cost_type);
 }
-std::unique_ptr<Heuristic> make_hmax(const GroundTask& task) {
-  return std::make_unique<CostHeuristic>(task, RelaxedExploration::Mode::kMax);
+std::unique_ptr<Heuristic> make_hmax(const GroundTask& task, CostType cost_type) {
+  return std::make_unique<CostHeuristic>(task, cost_type, RelaxedExploration::Mode::kMax);
 }
-std::unique_ptr<Heuristic> make_hadd(const GroundTask& task) {
-  return std::make_unique<CostHeuristic>(task, RelaxedExploration::Mode::kAdd);
+std::unique_ptr<Heuristic> make_hadd(const GroundTask& task, CostType cost_type) {
+  return std::make_unique<CostHeuristic>(task, cost_type, RelaxedExploration::Mode::kAdd);
 }
-std::unique_ptr<Heuristic> make_hff(const GroundTask& task) {
-  return std::make_unique<FFHeuristic>(task);
+std::unique_ptr<Heuristic> make_hff(const GroundTask& task, CostType cost_type) {
+  return std::make_unique<FFHeuristic>(task, cost_type);
 }
 
 }  // namespace flax::search

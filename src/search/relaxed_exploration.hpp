@@ -1,10 +1,11 @@
-// RelaxedExploration: the delete relaxation of a GroundTask in flat arrays, and the cost-based
-// reachability analysis behind h^max, h^add and h^FF.
+// RelaxedExploration: the cost-based reachability analysis behind h^max, h^add and h^FF, over
+// the delete relaxation of a GroundTask in the one layout of src/search (RelaxedTask, without
+// artificial propositions).
 //
 // Facts are (var, value) pairs numbered densely. An operator is kept whole (rather than split
 // into one unary operator per effect as in Fast Downward) because all its unary parts share the
 // same preconditions and cost: counting unsatisfied preconditions once per operator is the same
-// analysis with fewer counters. Exploration is generalised Dijkstra on a bucket queue; it stops
+// analysis with fewer counters. Exploration is generalised Dijkstra on base::BucketQueue; it stops
 // as soon as every goal fact is settled.
 //
 // Contract: after explore(state, mode) returns true, fact_cost(f) is the h^max / h^add cost of
@@ -17,7 +18,10 @@
 #include <span>
 #include <vector>
 
+#include "base/bucket_queue.hpp"
 #include "flax/ground_task.hpp"
+#include "search/heuristic.hpp"
+#include "search/lm_relaxed_task.hpp"
 
 namespace flax::search {
 
@@ -25,7 +29,8 @@ class RelaxedExploration {
  public:
   enum class Mode { kMax, kAdd };
 
-  explicit RelaxedExploration(const GroundTask& task);
+  // Operator costs as `cost_type` says (a view: the task is not copied).
+  RelaxedExploration(const GroundTask& task, CostType cost_type);
 
   // Returns false when some goal fact is unreachable (a reliable dead end).
   bool explore(std::span<const int32_t> state, Mode mode);
@@ -33,31 +38,26 @@ class RelaxedExploration {
   // max (kMax) or sum (kAdd) over the goal facts; valid after explore() returned true.
   int64_t goal_cost(Mode mode) const;
 
-  int32_t fact_id(int var, int value) const { return fact_offset_[var] + value; }
-  int num_facts() const { return static_cast<int>(fact_cost_.size()); }
+  int32_t fact_id(int var, int value) const { return relaxed_.fact(var, value); }
+  int num_facts() const { return relaxed_.num_facts; }
   int64_t fact_cost(int32_t fact) const { return fact_cost_[fact]; }
   int32_t best_supporter(int32_t fact) const { return supporter_[fact]; }
   std::span<const int32_t> preconditions(int32_t op) const {
-    return {pre_facts_.data() + pre_begin_[op], pre_facts_.data() + pre_begin_[op + 1]};
+    return {relaxed_.pre.data() + relaxed_.pre_begin[op],
+            relaxed_.pre.data() + relaxed_.pre_begin[op + 1]};
   }
   std::span<const int32_t> goal_facts() const { return goal_facts_; }
-  int64_t cost(int32_t op) const { return op_cost_[op]; }
-  int num_operators() const { return static_cast<int>(op_cost_.size()); }
+  int64_t cost(int32_t op) const { return relaxed_.cost[op]; }
+  int num_operators() const { return relaxed_.num_ops; }
 
   static constexpr int64_t kUnreached = INT64_MAX / 4;
 
  private:
-  void push(int64_t key, int32_t fact);
-  int32_t pop(int64_t& key);
+  void push(int64_t key, int32_t fact) { queue_.push(key, fact); }
 
-  std::vector<int32_t> fact_offset_;
-  std::vector<int32_t> pre_begin_, pre_facts_;      // CSR: op -> precondition facts
-  std::vector<int32_t> eff_begin_, eff_facts_;      // CSR: op -> effect facts
-  std::vector<int32_t> consumer_begin_, consumers_;  // CSR: fact -> ops it is a precondition of
-  std::vector<int32_t> num_pre_;
+  RelaxedTask relaxed_;
   std::vector<int32_t> no_pre_ops_;
-  std::vector<int64_t> op_cost_;
-  std::vector<int32_t> goal_facts_;
+  std::vector<int32_t> goal_facts_;  // deduplicated
 
   // Per-evaluation scratch.
   std::vector<int64_t> fact_cost_;
@@ -72,13 +72,8 @@ class RelaxedExploration {
   std::vector<OpState> op_reset_add_, op_reset_max_;
   std::vector<uint8_t> is_goal_;
 
-  // Bucket queue for small keys, a binary heap for the rare huge ones (h^add sums).
-  static constexpr int64_t kMaxBuckets = 1 << 16;
-  std::vector<std::vector<int32_t>> buckets_;
-  int64_t current_bucket_ = 0;
-  int64_t highest_bucket_ = -1;
-  size_t queued_ = 0;
-  std::vector<std::pair<int64_t, int32_t>> far_heap_;
+  // Buckets up to 2^16, a heap for the rare larger keys (h^add sums of general costs).
+  base::BucketQueue<int64_t{1} << 16> queue_;
 };
 
 }  // namespace flax::search

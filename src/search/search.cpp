@@ -30,14 +30,8 @@ using search::Limits;
 // LAMA-first: lazy GBFS alternating h^FF and landmark count, both with preferred operators,
 // boost 1000, heuristics on unit costs (cost type "one"), no reopening.
 SearchResult lama_first(const GroundTask& task, const Limits& limits) {
-  GroundTask unit_copy;
-  const GroundTask* unit = &task;
-  if (!task.unit_cost) {
-    unit_copy = search::with_unit_costs(task);
-    unit = &unit_copy;
-  }
-  auto ff = search::make_hff(*unit);
-  auto landmarks = search::make_landmark_count(*unit);
+  auto ff = search::make_hff(task, search::CostType::kOne);
+  auto landmarks = search::make_landmark_count(task);
   search::GreedyConfig config;
   config.heuristics = {ff.get(), landmarks.get()};
   return search::lazy_greedy_search(task, config, limits);
@@ -45,22 +39,18 @@ SearchResult lama_first(const GroundTask& task, const Limits& limits) {
 
 // Eager GBFS with h^FF (unit costs) and its preferred operators, boost 1000.
 SearchResult gbfs_ff(const GroundTask& task, const Limits& limits) {
-  GroundTask unit_copy;
-  const GroundTask* unit = &task;
-  if (!task.unit_cost) {
-    unit_copy = search::with_unit_costs(task);
-    unit = &unit_copy;
-  }
-  auto ff = search::make_hff(*unit);
+  auto ff = search::make_hff(task, search::CostType::kOne);
   search::GreedyConfig config;
   config.heuristics = {ff.get()};
   return search::eager_greedy_search(task, config, limits);
 }
 
-using HeuristicFactory = std::unique_ptr<search::Heuristic> (*)(const GroundTask&);
+using HeuristicFactory = std::unique_ptr<search::Heuristic> (*)(const GroundTask&,
+                                                                 search::CostType);
 
+// A* needs the task's own costs in h as well as in g, or it loses optimality.
 SearchResult astar_with(HeuristicFactory factory, const GroundTask& task, const Limits& limits) {
-  auto heuristic = factory(task);
+  auto heuristic = factory(task, search::CostType::kNormal);
   return search::astar_search(task, *heuristic, limits);
 }
 

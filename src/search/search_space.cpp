@@ -103,11 +103,4 @@ int64_t plan_cost(const GroundTask& task, const std::vector<int32_t>& plan) {
   return total;
 }
 
-GroundTask with_unit_costs(const GroundTask& task) {
-  GroundTask unit = task;
-  for (GroundOperator& op : unit.operators) op.cost = 1;
-  unit.unit_cost = true;
-  return unit;
-}
-
 }  // namespace flax::search

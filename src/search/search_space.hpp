@@ -89,7 +89,4 @@ int64_t peak_rss_kb();
 // Sum of task costs along `plan`.
 int64_t plan_cost(const GroundTask& task, const std::vector<int32_t>& plan);
 
-// The same task with every operator cost 1 (LAMA's cost type "one"); the operator ids are kept.
-GroundTask with_unit_costs(const GroundTask& task);
-
 }  // namespace flax::search

@@ -1,9 +1,9 @@
 // StateRegistry: every state a search has seen, stored once, packed, in one contiguous buffer.
 //
 // Contract: ids are dense from 0 in registration order and stable for the registry's lifetime.
-// The set of registered states is an open-addressing hash table of ids (linear probing, power-of-
-// two capacity, load factor <= 0.5) that hashes and compares the packed words in place, so a state
-// costs num_words * 8 bytes plus about 8 bytes of table.
+// The set of registered states is a base::IdHashTable of ids (linear probing, load factor <= 0.5)
+// that hashes and compares the packed words in place, so a state costs num_words * 8 bytes plus
+// about 8 bytes of table.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/id_hash_table.hpp"
 #include "search/heuristic.hpp"
 #include "search/packed_state.hpp"
 
@@ -32,20 +33,18 @@ class StateRegistry {
   const StatePacker& packer() const { return packer_; }
   int64_t memory_bytes() const {
     return static_cast<int64_t>(buffer_.capacity() * sizeof(PackedWord) +
-                                table_.capacity() * sizeof(int32_t));
+                                static_cast<size_t>(table_.memory_bytes()));
   }
 
  private:
   uint64_t hash(const PackedWord* packed) const;
   bool equal(const PackedWord* a, const PackedWord* b) const;
-  void grow();
 
   const StatePacker& packer_;
   int words_;
   int32_t size_ = 0;
   std::vector<PackedWord> buffer_;
-  std::vector<int32_t> table_;  // -1: empty slot
-  uint64_t mask_ = 0;
+  base::IdHashTable table_;
 };
 
 }  // namespace flax::search
