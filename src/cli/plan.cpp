@@ -247,9 +247,8 @@ nlohmann::json stats_json(const PlanOptions& options, const PlanOutcome& outcome
                        {"operators", outcome.grounding.operators},
                        {"variables", outcome.grounding.variables},
                        {"mutex_groups", outcome.grounding.mutex_groups},
-                       {"state_bytes", outcome.search.state_bytes > 0
-                                           ? outcome.search.state_bytes
-                                           : outcome.grounding.state_bytes},
+                       // base::pack_variables() sizes both, so they agree whenever search ran.
+                       {"state_bytes", outcome.grounding.state_bytes},
                        {"seconds", outcome.grounding.seconds}};
   json["search_stats"] = {{"expansions", outcome.search.expansions},
                           {"evaluations", outcome.search.evaluations},
@@ -274,7 +273,7 @@ void print_statistics(const PlanOutcome& outcome, double total_seconds) {
   if (outcome.grounded) {
     text += fmt::format("atoms: {}\noperators: {}\nvariables: {}\nbytes per state: {}\n",
                         g.reachable_atoms, g.operators, g.variables,
-                        s.state_bytes > 0 ? s.state_bytes : g.state_bytes);
+                        g.state_bytes);
     text += fmt::format("grounding time: {:.3f} s\n", g.seconds);
   }
   text += fmt::format(

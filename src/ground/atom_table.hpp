@@ -4,6 +4,8 @@
 // - Ids are dense from 0 in insertion order and never change; arguments live in one flat array,
 //   so interning allocates nothing per atom beyond amortised vector growth.
 // - find() never inserts; insert() returns the existing id when the atom is already present.
+// - The set is a base::IdHashTable of ids; each atom's hash is kept, so growing the table and
+//   rejecting a probe rarely touch the arguments.
 #pragma once
 
 #include <cstdint>
@@ -11,13 +13,13 @@
 #include <utility>
 #include <vector>
 
+#include "base/id_hash_table.hpp"
 #include "flax/lifted_task.hpp"
 
 namespace flax::grounding {
 
 class AtomTable {
  public:
-  AtomTable() { slots_.assign(1024, -1); }
 
   int32_t size() const { return static_cast<int32_t>(predicates_.size()); }
   PredicateId predicate(int32_t atom) const { return predicates_[atom]; }
@@ -27,29 +29,24 @@ class AtomTable {
 
   int32_t find(PredicateId predicate, std::span<const ObjectId> args) const {
     const uint64_t hash = hash_of(predicate, args);
-    for (uint64_t slot = hash & mask();; slot = (slot + 1) & mask()) {
-      const int32_t id = slots_[slot];
-      if (id < 0) return -1;
-      if (hashes_[id] == hash && equals(id, predicate, args)) return id;
-    }
+    return table_.probe(hash, [&](int32_t id) {
+      return hashes_[id] == hash && equals(id, predicate, args);
+    }).id;
   }
 
   // (id, inserted)
   std::pair<int32_t, bool> insert(PredicateId predicate, std::span<const ObjectId> args) {
     const uint64_t hash = hash_of(predicate, args);
-    uint64_t slot = hash & mask();
-    for (;; slot = (slot + 1) & mask()) {
-      const int32_t id = slots_[slot];
-      if (id < 0) break;
-      if (hashes_[id] == hash && equals(id, predicate, args)) return {id, false};
-    }
+    const base::IdHashTable::Probe probe = table_.probe(hash, [&](int32_t id) {
+      return hashes_[id] == hash && equals(id, predicate, args);
+    });
+    if (probe.id >= 0) return {probe.id, false};
     const int32_t id = size();
     predicates_.push_back(predicate);
     arguments_.insert(arguments_.end(), args.begin(), args.end());
     offsets_.push_back(static_cast<uint32_t>(arguments_.size()));
     hashes_.push_back(hash);
-    slots_[slot] = id;
-    if (static_cast<uint64_t>(size()) * 2 > slots_.size()) grow();
+    table_.place(probe.slot, id, [&](int32_t stored) { return hashes_[stored]; });
     return {id, true};
   }
 
@@ -59,8 +56,6 @@ class AtomTable {
   }
 
  private:
-  uint64_t mask() const { return slots_.size() - 1; }
-
   static uint64_t hash_of(PredicateId predicate, std::span<const ObjectId> args) {
     uint64_t h = 0x9e3779b97f4a7c15ULL ^ static_cast<uint64_t>(static_cast<uint32_t>(predicate));
     for (ObjectId a : args) {
@@ -82,22 +77,11 @@ class AtomTable {
     return true;
   }
 
-  void grow() {
-    std::vector<int32_t> bigger(slots_.size() * 2, -1);
-    const uint64_t new_mask = bigger.size() - 1;
-    for (int32_t id = 0; id < size(); ++id) {
-      uint64_t slot = hashes_[id] & new_mask;
-      while (bigger[slot] >= 0) slot = (slot + 1) & new_mask;
-      bigger[slot] = id;
-    }
-    slots_ = std::move(bigger);
-  }
-
   std::vector<PredicateId> predicates_;
   std::vector<uint32_t> offsets_{0};
   std::vector<ObjectId> arguments_;
   std::vector<uint64_t> hashes_;
-  std::vector<int32_t> slots_;
+  base::IdHashTable table_;
 };
 
 }  // namespace flax::grounding
