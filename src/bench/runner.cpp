@@ -17,6 +17,7 @@
 #include <thread>
 #include <unordered_set>
 
+#include "base/parallel_for.hpp"
 #include "bench/progress.hpp"
 #include "flax/bench.hpp"
 #include "flax/errors.hpp"
@@ -372,49 +373,51 @@ BenchSummary run_benchmark(const std::vector<RunSpec>& runs, const RunnerConfig&
   Progress progress(static_cast<int64_t>(todo.size()), summary.skipped, options.progress);
 
   std::atomic<bool> stop{false};
-  std::atomic<size_t> next{0};
   std::mutex mutex;  // guards summary and the first error
   std::exception_ptr first_error;
-  auto worker = [&] {
-    while (!stop.load()) {
-      size_t index = next.fetch_add(1);
-      if (index >= todo.size()) return;
-      try {
-        Row row = execute_run(*todo[index], shared_config, &stop);
-        if (row.status == "interrupted") return;
-        writer.append(row);
-        std::lock_guard<std::mutex> lock(mutex);
-        ++summary.executed;
-        if (row.solved) ++summary.solved;
-        summary.overheads.push_back(row.harness_overhead_s);
-        if (row.status == "invalid-plan") {
-          ++summary.invalid_plans;
-          progress.message("flax bench: WARNING: INVALID PLAN: " + row.suite + "/" + row.task +
-                           " method " + row.method + " seed " + std::to_string(row.seed) + ": " +
-                           row.error);
-        }
-        progress.finished(row.solved);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!first_error) first_error = std::current_exception();
-        stop = true;
-      }
+  // Children poll `stop`; this forwards the caller's interrupt to it, and is joined on every path.
+  struct Watcher {
+    std::atomic<bool> done{false};
+    std::thread thread;
+    ~Watcher() {
+      done = true;
+      if (thread.joinable()) thread.join();
     }
-  };
-  int jobs = std::max(1, options.jobs);
-  std::vector<std::thread> workers;
-  for (int i = 0; i < jobs && i < static_cast<int>(todo.size()); ++i) workers.emplace_back(worker);
-  // Children poll `stop`; this forwards the caller's interrupt to it.
-  std::atomic<bool> workers_done{false};
-  std::thread watcher([&] {
-    while (!workers_done.load()) {
+  } watcher;
+  watcher.thread = std::thread([&] {
+    while (!watcher.done.load()) {
       if (interrupt != nullptr && interrupt->load()) stop = true;
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   });
-  for (std::thread& thread : workers) thread.join();
-  workers_done = true;
-  watcher.join();
+  // false ends the hand-out of further runs (interrupted, or an error to rethrow below).
+  base::parallel_for(todo.size(), std::max(1, options.jobs), [&](size_t index) {
+    if (stop.load()) return false;
+    try {
+      Row row = execute_run(*todo[index], shared_config, &stop);
+      if (row.status == "interrupted") return false;
+      writer.append(row);
+      std::lock_guard<std::mutex> lock(mutex);
+      ++summary.executed;
+      if (row.solved) ++summary.solved;
+      summary.overheads.push_back(row.harness_overhead_s);
+      if (row.status == "invalid-plan") {
+        ++summary.invalid_plans;
+        progress.message("flax bench: WARNING: INVALID PLAN: " + row.suite + "/" + row.task +
+                         " method " + row.method + " seed " + std::to_string(row.seed) + ": " +
+                         row.error);
+      }
+      progress.finished(row.solved);
+      return true;
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!first_error) first_error = std::current_exception();
+      stop = true;
+      return false;
+    }
+  });
+  watcher.done = true;
+  watcher.thread.join();
   progress.done();
   if (first_error) std::rethrow_exception(first_error);
   summary.interrupted = interrupt != nullptr && interrupt->load() &&

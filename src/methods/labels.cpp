@@ -2,7 +2,6 @@
 #include "methods/labels.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "base/parallel_for.hpp"
 #include "flax/deadline.hpp"
 #include "flax/errors.hpp"
 #include "flax/names.hpp"
@@ -190,34 +190,27 @@ LabelSet label_problems(const std::string& domain_path, const std::vector<std::s
     slots[i].task = parse_problem(texts[i], problems[i], domain);
   }
 
-  std::atomic<size_t> next{0};
   std::mutex progress_mutex;
-  auto work = [&] {
-    for (size_t i = next++; i < problems.size(); i = next++) {
-      const LiftedTask& task = *slots[i].task;
-      std::optional<TaskLabel> label;
-      fs::path cache_path;
-      if (!options.cache_dir.empty()) {
-        cache_path = fs::path(options.cache_dir) /
-                     (cache_key(domain_text, texts[i], options.engine) + ".json");
-        label = read_cache(cache_path, task, options);
-      }
-      if (!label) {
-        label = label_task(task, options);
-        if (!cache_path.empty()) write_cache(cache_path, problems[i], task, *label, options);
-      }
-      slots[i].label = *label;
-      if (progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(problems[i], *label);
-      }
+  // Each task writes only its own slot, so the result does not depend on the thread schedule.
+  base::parallel_for(problems.size(), options.threads, [&](size_t i) {
+    const LiftedTask& task = *slots[i].task;
+    std::optional<TaskLabel> label;
+    fs::path cache_path;
+    if (!options.cache_dir.empty()) {
+      cache_path = fs::path(options.cache_dir) /
+                   (cache_key(domain_text, texts[i], options.engine) + ".json");
+      label = read_cache(cache_path, task, options);
     }
-  };
-  const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(problems.size())));
-  std::vector<std::thread> workers;
-  for (int t = 1; t < threads; ++t) workers.emplace_back(work);
-  work();
-  for (std::thread& worker : workers) worker.join();
+    if (!label) {
+      label = label_task(task, options);
+      if (!cache_path.empty()) write_cache(cache_path, problems[i], task, *label, options);
+    }
+    slots[i].label = *label;
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(problems[i], *label);
+    }
+  });
 
   LabelSet set;
   for (size_t i = 0; i < problems.size(); ++i) {
