@@ -11,7 +11,9 @@ std::optional<std::string> relaxed_goal_failure(const LiftedTask& task,
     const std::string name = task.atom_string(goal.atom);
     if (!explored.fluent_predicate[goal.atom.predicate]) {
       if (!goal.negated && id < 0) return "goal atom " + name + " is static and false initially";
-      if (goal.negated && id >= 0) return "goal (not " + name + ") but " + name + " is static and true";
+      if (goal.negated && id >= 0) {
+        return "goal (not " + name + ") but " + name + " is static and true";
+      }
     } else if (!goal.negated && id < 0) {
       return "goal atom " + name + " is unreachable";
     }

@@ -229,7 +229,9 @@ RelevantAtoms relevant_atoms(const Exploration& explored, const StaticAtoms& sta
     return ax.size() < ay.size();
   });
   out.position.assign(atoms.size(), -1);
-  for (size_t i = 0; i < out.atoms.size(); ++i) out.position[out.atoms[i]] = static_cast<int32_t>(i);
+  for (size_t i = 0; i < out.atoms.size(); ++i) {
+    out.position[out.atoms[i]] = static_cast<int32_t>(i);
+  }
   return out;
 }
 

@@ -23,7 +23,9 @@ class BlindHeuristic final : public Heuristic {
     min_cost_ = 0;
     if (!task.operators.empty()) {
       min_cost_ = std::numeric_limits<int64_t>::max();
-      for (const GroundOperator& op : task.operators) min_cost_ = std::min(min_cost_, operator_cost(op, cost_type));
+      for (const GroundOperator& op : task.operators) {
+        min_cost_ = std::min(min_cost_, operator_cost(op, cost_type));
+      }
     }
   }
   std::string name() const override { return "blind"; }

@@ -33,7 +33,9 @@ std::vector<std::vector<int32_t>> sample_states(const GroundTask& task, uint32_t
       std::vector<int32_t> applicable;
       for (int32_t op = 0; op < task.num_operators(); ++op) {
         bool ok = true;
-        for (const FactPair& p : task.operators[op].preconditions) ok = ok && state[p.var] == p.value;
+        for (const FactPair& p : task.operators[op].preconditions) {
+          ok = ok && state[p.var] == p.value;
+        }
         if (ok) applicable.push_back(op);
       }
       if (applicable.empty()) break;
