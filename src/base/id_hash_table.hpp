@@ -10,8 +10,9 @@
 //   new id there, then grows (doubling) when the load would exceed 1/2, re-placing every id by
 //   hash_of(id). Between probe() and place() the caller may store the new key, so that hash_of
 //   can see it; any other change to the table in between invalidates the slot.
-// - Ids are whatever the caller assigns (dense insertion order in both users); the table never
-//   reorders or renumbers them, so iteration order elsewhere never depends on it.
+// - Ids are dense in placement order: the n-th place() stores id n - 1 (both users number their
+//   keys so). Growing re-places them in id order, so it reads the caller's keys sequentially.
+//   The table never renumbers ids, so nothing outside it depends on its layout.
 // - No erasure (neither user needs it; the validator's AtomSet, which does, keeps its own table).
 #pragma once
 
@@ -53,8 +54,7 @@ class IdHashTable {
   void grow(HashOf&& hash_of) {
     std::vector<int32_t> bigger(slots_.size() * 2, -1);
     const uint64_t mask = bigger.size() - 1;
-    for (int32_t id : slots_) {
-      if (id < 0) continue;
+    for (int32_t id = 0; id < static_cast<int32_t>(size_); ++id) {
       uint64_t slot = hash_of(id) & mask;
       while (bigger[slot] >= 0) slot = (slot + 1) & mask;
       bigger[slot] = id;

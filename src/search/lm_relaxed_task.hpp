@@ -6,7 +6,8 @@
 // - Every operator keeps its preconditions and effects as proposition lists (CSR: the entries of
 //   operator o lie in [begin[o], begin[o + 1])). Operators keep their GroundTask ids.
 // - precondition_of[p] lists the operators that require p, achievers[p] those that add p, both
-//   in increasing operator order, so every traversal is deterministic.
+//   in increasing operator order, so every traversal is deterministic. The achiever index is
+//   built only on request (h^max, h^add and h^FF never walk it backwards).
 // - With `artificial` set, two extra propositions follow the facts: true_prop (the precondition
 //   of every operator that has none, so each operator has at least one) and goal_prop, added
 //   by one extra zero-cost operator goal_op whose preconditions are the goal facts.
@@ -43,7 +44,10 @@ struct RelaxedTask {
   int32_t fact(int32_t var, int32_t value) const { return fact_offset[var] + value; }
   int32_t fact(const FactPair& f) const { return fact_offset[f.var] + f.value; }
 
-  static RelaxedTask build(const GroundTask& task, bool artificial, CostType cost_type) {
+  enum class Achievers { kIndexed, kNotIndexed };
+
+  static RelaxedTask build(const GroundTask& task, bool artificial, CostType cost_type,
+                           Achievers achievers = Achievers::kIndexed) {
     RelaxedTask r;
     r.fact_offset.resize(task.variables.size());
     for (size_t v = 0; v < task.variables.size(); ++v) {
@@ -82,7 +86,9 @@ struct RelaxedTask {
     r.eff_begin.push_back(static_cast<int32_t>(r.eff.size()));
 
     build_index(r.num_props, r.num_ops, r.pre_begin, r.pre, r.pre_of_begin, r.pre_of);
-    build_index(r.num_props, r.num_ops, r.eff_begin, r.eff, r.ach_begin, r.ach);
+    if (achievers == Achievers::kIndexed) {
+      build_index(r.num_props, r.num_ops, r.eff_begin, r.eff, r.ach_begin, r.ach);
+    }
     return r;
   }
 

@@ -5,7 +5,8 @@
 namespace flax::search {
 
 RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType cost_type)
-    : relaxed_(RelaxedTask::build(task, /*artificial=*/false, cost_type)) {
+    : relaxed_(RelaxedTask::build(task, /*artificial=*/false, cost_type,
+                                  RelaxedTask::Achievers::kNotIndexed)) {
   const int num_facts = relaxed_.num_facts;
   const int num_ops = relaxed_.num_ops;
   is_goal_.assign(num_facts, 0);
