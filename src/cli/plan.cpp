@@ -251,7 +251,7 @@ nlohmann::json stats_json(const PlanOptions& options, const PlanOutcome& outcome
   record.grounding = GroundingRecord{
       .atoms = g.reachable_atoms, .static_atoms = g.static_atoms, .operators = g.operators,
       .variables = g.variables, .mutex_groups = g.mutex_groups,
-      .state_bytes = outcome.search.state_bytes > 0 ? outcome.search.state_bytes : g.state_bytes,
+      .state_bytes = g.state_bytes,  // base::pack_variables() sizes both grounding and search
       .seconds = g.seconds};
   const SearchStats& s = outcome.search;
   record.search_stats = SearchRecord{.expansions = s.expansions, .evaluations = s.evaluations,
@@ -277,7 +277,7 @@ void print_statistics(const PlanOutcome& outcome, double total_seconds) {
   if (outcome.grounded) {
     text += fmt::format("atoms: {}\noperators: {}\nvariables: {}\nbytes per state: {}\n",
                         g.reachable_atoms, g.operators, g.variables,
-                        s.state_bytes > 0 ? s.state_bytes : g.state_bytes);
+                        g.state_bytes);
     text += fmt::format("grounding time: {:.3f} s\n", g.seconds);
   }
   text += fmt::format(
