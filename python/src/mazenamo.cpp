@@ -1,5 +1,5 @@
 // flax._flax.mazenamo: the generator, the map formats and the renderer of include/flax/
-// mazenamo.hpp, as `flax mazenamo` and `flax render` use them (src/cli/mazenamo.cpp, render.cpp).
+// mazenamo.hpp, as `flax mazenamo` and `flax render` use them (src/cli/mazenamo_command.cpp, render.cpp).
 #include "flax/mazenamo.hpp"
 
 #include <fmt/format.h>

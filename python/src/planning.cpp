@@ -1,5 +1,5 @@
 // flax._flax.Task, parse, plan, validate and score: the library calls of `flax plan`, `flax
-// validate` and `flax score` (src/cli/plan.cpp, validate.cpp, score.cpp), with the results as
+// validate` and `flax score` (src/cli/plan_command.cpp, validate.cpp, score.cpp), with the results as
 // Python dicts and lists for python/flax/__init__.py to wrap.
 #include <fmt/format.h>
 #include <pybind11/stl.h>
@@ -16,6 +16,7 @@
 #include "flax/errors.hpp"
 #include "flax/learn.hpp"
 #include "flax/methods.hpp"
+#include "flax/run_record.hpp"
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
 #include "flax/rules.hpp"
@@ -82,7 +83,7 @@ struct PlanArgs {
 };
 
 // What the method needs besides the task, resolved as `flax plan` resolves it
-// (src/cli/plan.cpp, method_inputs): explicit files first, else the shipped defaults of the
+// (src/cli/plan_command.cpp, method_inputs): explicit files first, else the shipped defaults of the
 // task's domain (default_model_path and friends).
 struct MethodInputs {
   Method method = Method::kPure;
@@ -228,7 +229,7 @@ py::dict search_dict(const SearchStats& s) {
 
 py::dict step_dict(const StepReport& step) {
   py::dict d;
-  d["step"] = py_text(step.step);
+  d["step"] = to_string(step.step);
   d["objects"] = step.objects;
   d["threshold"] = step.threshold ? py::object(py::float_(*step.threshold)) : py::none();
   d["started_at"] = step.started_at;

@@ -5,7 +5,7 @@
 #include <deque>
 #include <vector>
 
-#include "search/lm_relaxed_task.hpp"
+#include "search/delete_relaxation.hpp"
 
 namespace flax::search {
 namespace {

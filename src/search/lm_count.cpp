@@ -27,7 +27,7 @@
 
 #include "search/heuristic.hpp"
 #include "search/landmarks.hpp"
-#include "search/lm_relaxed_task.hpp"
+#include "search/delete_relaxation.hpp"
 
 namespace flax::search {
 namespace {

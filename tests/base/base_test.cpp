@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -123,14 +125,19 @@ TEST(ParallelFor, EveryIndexOnce) {
 }
 
 TEST(ParallelFor, FirstExceptionIsRethrownAndStopsTheHandOut) {
+  // Every item but the throwing one takes a millisecond, so the other threads cannot drain the
+  // whole range in the moment between the throw and the stop (which they could with empty items
+  // on a loaded machine): without the stop this takes about a second and runs every item.
+  constexpr int kItems = 2000;
   std::atomic<int> ran{0};
-  EXPECT_THROW(parallel_for(100000, 3,
+  EXPECT_THROW(parallel_for(kItems, 3,
                             [&](size_t i) {
                               ++ran;
                               if (i == 10) throw std::runtime_error("item 10");
+                              std::this_thread::sleep_for(std::chrono::milliseconds(1));
                             }),
                std::runtime_error);
-  EXPECT_LT(ran.load(), 100000);
+  EXPECT_LT(ran.load(), kItems);
 }
 
 TEST(ParallelFor, FalseStops) {

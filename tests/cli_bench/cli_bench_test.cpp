@@ -13,13 +13,13 @@
 #include <set>
 #include <sstream>
 
-#include "flax/bench.hpp"
+#include "flax/harness.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using flax::bench::read_results;
-using flax::bench::Row;
+using flax::harness::read_results;
+using flax::harness::Row;
 using flax::RunStatus;
 
 struct Result {

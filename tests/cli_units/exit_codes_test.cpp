@@ -84,6 +84,22 @@ TEST_F(ExitCodes, EveryDocumentedCodeComesOutOfTheBinary) {
   const std::string maze = quote(source("data/examples/mazenamo_10x10.pddl"));
   const std::string maze_domain = quote(source("data/domains/mazenamo.pddl"));
   const std::string big_maze = quote(source("data/examples/mazenamo_15x15.pddl"));
+  const std::string scene = quote(source("data/examples/scene_aisle.json"));
+  const std::string warehouse = quote(source("data/examples/scene_warehouse.json"));
+  // The goal inside a closed vault of walls: no packing can reach it.
+  const std::string vault = quote(write("vault.json", R"({
+    "format": "flax-scene", "version": 1, "name": "vault", "unit": 1.0,
+    "bounds": {"min": [0, 0], "max": [8, 5]},
+    "fixed": [
+      {"id": "vault_w", "kind": "wall", "center": [4.5, 2.5], "size": [0.2, 3.2]},
+      {"id": "vault_e", "kind": "wall", "center": [7.5, 2.5], "size": [0.2, 3.2]},
+      {"id": "vault_s", "kind": "wall", "center": [6, 1], "size": [3.2, 0.2]},
+      {"id": "vault_n", "kind": "wall", "center": [6, 4], "size": [3.2, 0.2]}],
+    "movable": [],
+    "robot": {"pose": [1, 1, 0], "footprint": [0.6, 0.6]},
+    "goal": {"point": [6, 2.5]}})"));
+  const std::string bad_scene =
+      quote(write("bad_scene.json", R"({"format": "flax-scene", "version": 7})"));
   const std::string maze_bad_plan = quote(write("maze_bad.plan", "(moveforwardwhenup r p11 p1)\n"));
   const std::string bad_map = quote(write("bad.map", "###\n#?G\n#>#\n"));
   std::filesystem::create_directories(path("suite"));
@@ -151,6 +167,14 @@ TEST_F(ExitCodes, EveryDocumentedCodeComesOutOfTheBinary) {
       // Interrupted (SIGINT or SIGTERM): the rows done so far stay, the run can be resumed.
       {"bench", 130, "bench" + suite + quote(path("r4.jsonl")) + sleeper + " & pid=$!; sleep 2; "
                      "kill -TERM $pid; wait $pid"},
+      {"scene", 0, "scene plan " + scene + " --out " + quote(path("skills.json"))},
+      {"scene", 2, "scene plan " + scene + " --out " + quote(path("s2.json")) +
+                       " --max-packings 0"},
+      {"scene", 11, "scene plan " + vault + " --out " + quote(path("s11.json")) +
+                        " --max-packings 2"},
+      {"scene", 23, "scene plan " + warehouse + " --out " + quote(path("s23.json")) +
+                        " --method pure --time-limit 0.001"},
+      {"scene", 33, "scene abstract " + bad_scene + " --out " + quote(path("s33.pddl"))},
       {"report", 0, "report " + quote(path("r1.jsonl"))},
       {"report", 2, "report " + quote(path("r1.jsonl")) + " --format xml"},
       {"report", 33, "report " + garbled},

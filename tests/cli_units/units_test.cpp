@@ -154,7 +154,7 @@ TEST_F(Units, BenchBudgetsAndMemoryCap) {
 
   // --memory-limit 1G reaches each run as a 1 GiB address-space cap, the same quantity
   // `flax plan --memory-limit 1G` caps: the fake planner reports its `ulimit -v` (KiB).
-  write("fake.sh", "printf '{\"status\":\"error\",\"error\":\"ulimit %s\"}' \"$(ulimit -v)\" "
+  write("fake.sh", "printf '{\"status\":\"error\",\"detail\":\"ulimit %s\"}' \"$(ulimit -v)\" "
                    "> \"$1\"\n");
   run = flax(common + " --memory-limit 1G --time-limit 5 --no-progress --planner-command " +
              quote("/bin/sh " + path("fake.sh") + " {stats}"));

@@ -32,7 +32,7 @@ if [ "$self_test" -eq 1 ]; then
   printf '#include "flax/methods.hpp"\n' >> "$work/src/search/search.cpp"          # room above
   printf '#include "../plan/atom_set.hpp"\n' >> "$work/src/ground/ground_task.cpp"  # escapes folder
   printf '#include "plan/atom_set.hpp"\n' >> "$work/src/mazenamo/render.cpp"        # other room
-  printf '#include "flax/bench.hpp"\n' >> "$work/include/flax/plan.hpp"             # public, above
+  printf '#include "flax/harness.hpp"\n' >> "$work/include/flax/plan.hpp"             # public, above
   printf '#include "flax/unowned.hpp"\n' >> "$work/src/rules/rules.cpp"              # no owner
   mkdir -p "$work/src/base" && touch "$work/src/base/shared.hpp"
   printf '#include "base/shared.hpp"\n' >> "$work/src/learn/model.cpp"           # base unused
@@ -44,7 +44,7 @@ if [ "$self_test" -eq 1 ]; then
   expected=("src/search/search.cpp:.*flax/methods.hpp"
             "src/ground/ground_task.cpp:.*../plan/atom_set.hpp"
             "src/mazenamo/render.cpp:.*plan/atom_set.hpp"
-            "include/flax/plan.hpp:.*flax/bench.hpp"
+            "include/flax/plan.hpp:.*flax/harness.hpp"
             "src/rules/rules.cpp:.*flax/unowned.hpp"
             "src/learn/model.cpp:.*base/shared.hpp"
             "src/unlisted: .*not a room")

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "search/heuristic.hpp"
-#include "search/relaxed_exploration.hpp"
+#include "search/delete_relaxed_exploration.hpp"
 
 namespace flax::search {
 

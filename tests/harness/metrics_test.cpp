@@ -2,10 +2,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bench/test_util.hpp"
-#include "flax/bench.hpp"
+#include "harness/test_util.hpp"
+#include "flax/harness.hpp"
 
-namespace flax::bench {
+namespace flax::harness {
 namespace {
 
 using testing::make_row;
@@ -257,4 +257,4 @@ TEST(Metrics, RowsOfDifferentBuildsAreFlagged) {
 }
 
 }  // namespace
-}  // namespace flax::bench
+}  // namespace flax::harness

@@ -4,10 +4,10 @@
 #include <charconv>
 #include <filesystem>
 
-#include "flax/bench.hpp"
+#include "flax/harness.hpp"
 #include "flax/errors.hpp"
 
-namespace flax::bench {
+namespace flax::harness {
 
 namespace fs = std::filesystem;
 
@@ -121,4 +121,4 @@ std::pair<int, int> parse_shard(std::string_view text) {
   return {index, count};
 }
 
-}  // namespace flax::bench
+}  // namespace flax::harness

@@ -5,12 +5,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "bench/test_util.hpp"
-#include "flax/bench.hpp"
+#include "harness/test_util.hpp"
+#include "flax/harness.hpp"
 #include "flax/errors.hpp"
 #include "flax/run_record.hpp"
 
-namespace flax::bench {
+namespace flax::harness {
 namespace {
 
 using testing::make_row;
@@ -278,4 +278,4 @@ TEST(RunRecord, BadFieldsNameTheirPath) {
 }
 
 }  // namespace
-}  // namespace flax::bench
+}  // namespace flax::harness

@@ -321,14 +321,15 @@ void print_header(const PlanOptions& options, const MethodInputs& inputs) {
 // The result line, printed by every call that got as far as planning, --quiet or not.
 void print_result(const PlanOptions& options, const PlanOutcome& outcome, int objects_total,
                   double total_seconds) {
-  std::string text = fmt::format("flax plan: {} after {:.3f} s", outcome.status, total_seconds);
-  if (outcome.status == "time-limit") text += " (limit " + limit_text(options.time_limit) + ")";
-  if (outcome.status == "memory-limit" && options.memory_limit_mb > 0) {
+  std::string text = fmt::format("flax plan: {} after {:.3f} s", to_string(outcome.status), total_seconds);
+  if (outcome.status == RunStatus::kTimeLimit) text += " (limit " + limit_text(options.time_limit) + ")";
+  if (outcome.status == RunStatus::kMemoryLimit && options.memory_limit_mb > 0) {
     text += fmt::format(" (limit {} MB)", options.memory_limit_mb);
   }
   auto step_text = [&](size_t i) {
     const StepReport& step = outcome.steps[i];
-    std::string where = fmt::format("step {} of {} ({}", i + 1, outcome.steps.size(), step.step);
+    std::string where =
+        fmt::format("step {} of {} ({}", i + 1, outcome.steps.size(), to_string(step.step));
     if (step.threshold) where += fmt::format(", threshold {:.4f}", *step.threshold);
     return where + fmt::format(") with {} of {} objects kept", step.objects, objects_total);
   };

@@ -1,5 +1,5 @@
-// The delete relaxation of a GroundTask in flat arrays, shared by LM-cut and the landmark
-// generator (private to src/search).
+// The delete relaxation of a GroundTask in flat arrays, the one layout shared by every heuristic
+// here (h^max, h^add, h^FF, LM-cut) and the landmark generator (private to src/search).
 //
 // Contract:
 // - A fact (var, value) is the proposition fact_offset[var] + value; propositions are dense.

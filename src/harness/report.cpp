@@ -6,10 +6,10 @@
 #include <set>
 #include <sstream>
 
-#include "flax/bench.hpp"
+#include "flax/harness.hpp"
 #include "flax/methods.hpp"
 
-namespace flax::bench {
+namespace flax::harness {
 
 using nlohmann::json;
 
@@ -463,4 +463,4 @@ std::string render_svg(const Report& report, bool log_time) {
   return out.str();
 }
 
-}  // namespace flax::bench
+}  // namespace flax::harness

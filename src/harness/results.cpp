@@ -9,10 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "flax/bench.hpp"
+#include "flax/harness.hpp"
 #include "flax/errors.hpp"
 
-namespace flax::bench {
+namespace flax::harness {
 
 using nlohmann::json;
 
@@ -236,4 +236,4 @@ void ResultsWriter::append(const Row& row) {
   }
 }
 
-}  // namespace flax::bench
+}  // namespace flax::harness

@@ -14,7 +14,7 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
-#include "flax/bench.hpp"
+#include "flax/harness.hpp"
 #include "flax/errors.hpp"
 #include "flax/methods.hpp"
 
@@ -103,9 +103,9 @@ int run(const BenchArgs& args) {
                          parse_seconds(entry.substr(eq + 1), "--budget"));
   }
   std::vector<bool> budget_used(budgets.size(), false);
-  std::vector<bench::Suite> suites;
+  std::vector<harness::Suite> suites;
   for (const std::string& dir : args.suites) {
-    bench::Suite suite = bench::discover_suite(dir, args.domain, args.first);
+    harness::Suite suite = harness::discover_suite(dir, args.domain, args.first);
     std::optional<double> budget;
     for (size_t i = 0; i < budgets.size(); ++i) {
       fs::path given = fs::path(budgets[i].first).lexically_normal();
@@ -116,14 +116,14 @@ int run(const BenchArgs& args) {
       }
     }
     if (!budget && args.time_limit > 0) budget = args.time_limit;
-    if (!budget) budget = bench::budget_from_name(suite.name);
+    if (!budget) budget = harness::budget_from_name(suite.name);
     if (!budget) {
       throw FlaxError(ExitCode::kUsage, "flax bench: no budget for suite " + dir +
                                             ": pass --time-limit B or --budget " + dir +
                                             "=B (only 10x10, 12x12, 15x15 suites have defaults)");
     }
     suite.budget = *budget;
-    for (const bench::Suite& other : suites) {
+    for (const harness::Suite& other : suites) {
       if (other.name == suite.name) {
         throw FlaxError(ExitCode::kUsage, "flax bench: two suites named " + suite.name +
                                               " (rows are keyed by the folder name)");
@@ -138,17 +138,17 @@ int run(const BenchArgs& args) {
     }
   }
 
-  std::vector<bench::RunSpec> runs = bench::plan_runs(suites, args.methods, models);
+  std::vector<harness::RunSpec> runs = harness::plan_runs(suites, args.methods, models);
   if (!args.shard.empty()) {
-    auto [index, count] = bench::parse_shard(args.shard);
-    runs = bench::shard(runs, index, count);
+    auto [index, count] = harness::parse_shard(args.shard);
+    runs = harness::shard(runs, index, count);
   }
 
   if (args.dry_run) {
-    bench::ResultsFile existing = bench::read_results(args.out);
+    harness::ResultsFile existing = harness::read_results(args.out);
     std::set<std::string> done;
-    for (const bench::Row& row : existing.rows) done.insert(row.key());
-    for (const bench::RunSpec& spec : runs) {
+    for (const harness::Row& row : existing.rows) done.insert(row.key());
+    for (const harness::RunSpec& spec : runs) {
       std::cout << spec.suite << "\t" << spec.task << "\t" << spec.method << "\t" << spec.seed
                 << "\t" << spec.budget << "\t" << (done.count(spec.key()) ? "done" : "todo")
                 << "\n";
@@ -156,8 +156,8 @@ int run(const BenchArgs& args) {
     return 0;
   }
 
-  bench::RunnerConfig config;
-  config.command = args.planner_command.empty() ? bench::flax_plan_command(self_executable())
+  harness::RunnerConfig config;
+  config.command = args.planner_command.empty() ? harness::flax_plan_command(self_executable())
                                                 : split_words(args.planner_command);
   if (config.command.empty()) {
     throw FlaxError(ExitCode::kUsage, "flax bench: --planner-command is empty");
@@ -168,7 +168,7 @@ int run(const BenchArgs& args) {
   config.memory_mb = args.memory_mb;
   config.keep_plans_dir = args.keep_plans;
 
-  bench::BenchOptions options;
+  harness::BenchOptions options;
   options.jobs = args.jobs;
   options.out_path = args.out;
   options.progress = !args.no_progress;
@@ -179,14 +179,14 @@ int run(const BenchArgs& args) {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 
-  bench::BenchSummary summary = bench::run_benchmark(runs, config, options, &interrupted);
+  harness::BenchSummary summary = harness::run_benchmark(runs, config, options, &interrupted);
 
   std::fprintf(stderr,
                "flax bench: %lld runs done (%lld solved), %lld already in %s; harness overhead "
                "per run: median %.1f ms\n",
                static_cast<long long>(summary.executed), static_cast<long long>(summary.solved),
                static_cast<long long>(summary.skipped), args.out.c_str(),
-               bench::median(summary.overheads) * 1000);
+               harness::median(summary.overheads) * 1000);
   if (summary.interrupted) {
     std::fprintf(stderr, "flax bench: interrupted; run the same command again to resume\n");
     return 130;

@@ -7,10 +7,10 @@
 #include <set>
 #include <thread>
 
-#include "bench/test_util.hpp"
-#include "flax/bench.hpp"
+#include "harness/test_util.hpp"
+#include "flax/harness.hpp"
 
-namespace flax::bench {
+namespace flax::harness {
 namespace {
 
 using testing::ScratchDir;
@@ -294,4 +294,4 @@ TEST(RunChild, ExitCodeSignalAndWallClock) {
 }
 
 }  // namespace
-}  // namespace flax::bench
+}  // namespace flax::harness

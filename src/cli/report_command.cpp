@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "cli/command.hpp"
-#include "flax/bench.hpp"
+#include "flax/harness.hpp"
 #include "flax/errors.hpp"
 
 namespace flax::cli {
@@ -22,26 +22,26 @@ void write_text(const std::string& path, const std::string& text) {
 }
 
 int run(const ReportArgs& args) {
-  std::vector<bench::Row> rows;
+  std::vector<harness::Row> rows;
   for (const std::string& path : args.files) {
     std::ifstream probe(path);
     if (!probe) throw FlaxError(ExitCode::kBadInput, "flax report: cannot read " + path);
-    bench::ResultsFile file = bench::read_results(path);
+    harness::ResultsFile file = harness::read_results(path);
     for (const std::string& warning : file.warnings) std::cerr << "flax report: " << warning << "\n";
     rows.insert(rows.end(), file.rows.begin(), file.rows.end());
   }
   if (rows.empty()) throw FlaxError(ExitCode::kBadInput, "flax report: no result rows");
-  bench::Report report = bench::make_report(
-      rows, args.time == "planner" ? bench::TimeSource::kPlanner : bench::TimeSource::kWall);
-  std::string text = args.format == "csv"    ? bench::render_csv(report)
-                     : args.format == "json" ? bench::render_json(report)
-                                             : bench::render_markdown(report);
+  harness::Report report = harness::make_report(
+      rows, args.time == "planner" ? harness::TimeSource::kPlanner : harness::TimeSource::kWall);
+  std::string text = args.format == "csv"    ? harness::render_csv(report)
+                     : args.format == "json" ? harness::render_json(report)
+                                             : harness::render_markdown(report);
   if (args.out.empty()) {
     std::cout << text;
   } else {
     write_text(args.out, text);
   }
-  if (!args.svg.empty()) write_text(args.svg, bench::render_svg(report, args.svg_log));
+  if (!args.svg.empty()) write_text(args.svg, harness::render_svg(report, args.svg_log));
   if (!report.invalid_plans.empty()) {
     std::cerr << "flax report: WARNING: " << report.invalid_plans.size()
               << " invalid plan(s) in the results (counted as failures)\n";

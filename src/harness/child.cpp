@@ -15,9 +15,9 @@
 #include <chrono>
 #include <cstring>
 
-#include "flax/bench.hpp"
+#include "flax/harness.hpp"
 
-namespace flax::bench {
+namespace flax::harness {
 
 namespace {
 
@@ -166,4 +166,4 @@ ChildOutcome run_child(const std::vector<std::string>& argv, const ChildLimits& 
   return outcome;
 }
 
-}  // namespace flax::bench
+}  // namespace flax::harness

@@ -1,11 +1,11 @@
-#include "bench/progress.hpp"
+#include "harness/progress.hpp"
 
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 
-namespace flax::bench {
+namespace flax::harness {
 
 namespace {
 
@@ -96,4 +96,4 @@ void Progress::done() {
   std::fflush(stderr);
 }
 
-}  // namespace flax::bench
+}  // namespace flax::harness

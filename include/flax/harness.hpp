@@ -30,7 +30,7 @@
 #include "flax/names.hpp"
 #include "flax/run_record.hpp"
 
-namespace flax::bench {
+namespace flax::harness {
 
 // ---------------------------------------------------------------------------------------------
 // Suites and the list of runs.
@@ -298,4 +298,4 @@ std::string render_svg(const Report& report, bool log_time = false);
 
 double median(std::vector<double> values);
 
-}  // namespace flax::bench
+}  // namespace flax::harness

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "flax/bench.hpp"
+#include "flax/harness.hpp"
 
-namespace flax::bench::testing {
+namespace flax::harness::testing {
 
 // A fresh folder under the system temp dir, removed with the object.
 class ScratchDir {
@@ -62,4 +62,4 @@ inline Row make_row(const std::string& suite, const std::string& task, const std
   return row;
 }
 
-}  // namespace flax::bench::testing
+}  // namespace flax::harness::testing

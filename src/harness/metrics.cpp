@@ -4,10 +4,10 @@
 #include <set>
 #include <unordered_map>
 
-#include "flax/bench.hpp"
+#include "flax/harness.hpp"
 #include "flax/methods.hpp"
 
-namespace flax::bench {
+namespace flax::harness {
 
 namespace {
 
@@ -231,4 +231,4 @@ Report make_report(const std::vector<Row>& rows, TimeSource time_source) {
   return report;
 }
 
-}  // namespace flax::bench
+}  // namespace flax::harness

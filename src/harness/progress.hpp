@@ -9,7 +9,7 @@
 #include <mutex>
 #include <string>
 
-namespace flax::bench {
+namespace flax::harness {
 
 class Progress {
  public:
@@ -32,4 +32,4 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_draw_;
 };
 
-}  // namespace flax::bench
+}  // namespace flax::harness

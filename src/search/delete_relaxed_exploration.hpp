@@ -21,7 +21,7 @@
 #include "base/bucket_queue.hpp"
 #include "flax/ground_task.hpp"
 #include "search/heuristic.hpp"
-#include "search/lm_relaxed_task.hpp"
+#include "search/delete_relaxation.hpp"
 
 namespace flax::search {
 

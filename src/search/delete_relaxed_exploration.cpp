@@ -1,4 +1,4 @@
-#include "search/relaxed_exploration.hpp"
+#include "search/delete_relaxed_exploration.hpp"
 
 #include <algorithm>
 

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <set>
 
-#include "bench/test_util.hpp"
-#include "flax/bench.hpp"
+#include "harness/test_util.hpp"
+#include "flax/harness.hpp"
 #include "flax/errors.hpp"
 
-namespace flax::bench {
+namespace flax::harness {
 namespace {
 
 using testing::ScratchDir;
@@ -121,4 +121,4 @@ TEST(ParseShard, AcceptsIOverNOnly) {
 }
 
 }  // namespace
-}  // namespace flax::bench
+}  // namespace flax::harness

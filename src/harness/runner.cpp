@@ -18,13 +18,13 @@
 #include <unordered_set>
 
 #include "base/parallel_for.hpp"
-#include "bench/progress.hpp"
-#include "flax/bench.hpp"
+#include "harness/progress.hpp"
+#include "flax/harness.hpp"
 #include "flax/errors.hpp"
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
 
-namespace flax::bench {
+namespace flax::harness {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -391,4 +391,4 @@ BenchSummary run_benchmark(const std::vector<RunSpec>& runs, const RunnerConfig&
   return summary;
 }
 
-}  // namespace flax::bench
+}  // namespace flax::harness
