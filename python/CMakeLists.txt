@@ -37,7 +37,7 @@ file(GLOB FLAX_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 # NO_EXTRAS: no link-time optimisation of the module (it would not reach into the static
 # libraries, and it slows every build).
 pybind11_add_module(_flax MODULE NO_EXTRAS ${FLAX_PYTHON_SOURCES})
-target_link_libraries(_flax PRIVATE flax_methods flax_mazenamo)
+target_link_libraries(_flax PRIVATE flax_methods flax_mazenamo flax_scene)
 target_compile_definitions(_flax PRIVATE FLAX_VERSION="${PROJECT_VERSION}")
 # Keep the library's own symbols out of the module's dynamic symbol table: only PyInit__flax.
 target_link_options(_flax PRIVATE -Wl,--exclude-libs,ALL)

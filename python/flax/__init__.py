@@ -37,8 +37,8 @@ __version__ = _flax.__version__
 __all__ = [
     "Action", "AddedObject", "BadInputError", "FlaxError", "InternalError", "InvalidPlanError",
     "ParseError", "Plan", "PlanResult", "Status", "Step", "Task", "UnsupportedError",
-    "UsageError", "Validation", "engines", "mazenamo", "methods", "parse", "plan", "score",
-    "validate",
+    "UsageError", "Validation", "engines", "mazenamo", "methods", "parse", "plan", "scene",
+    "score", "validate",
 ]
 
 Source = Union[str, "os.PathLike[str]"]
@@ -450,3 +450,4 @@ def engines() -> list:
 
 
 from . import mazenamo  # noqa: E402  (needs the names above)
+from . import scene  # noqa: E402

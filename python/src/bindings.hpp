@@ -36,4 +36,7 @@ void bind_planning(py::module_& m);
 // Defines the submodule flax._flax.mazenamo.
 void bind_mazenamo(py::module_& m);
 
+// Defines the submodule flax._flax.scene.
+void bind_scene(py::module_& m);
+
 }  // namespace flax::python

@@ -106,4 +106,5 @@ PYBIND11_MODULE(_flax, m) {
   m.attr("__version__") = FLAX_VERSION;
   bind_planning(m);
   bind_mazenamo(m);
+  bind_scene(m);
 }
