@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
-#include <regex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -17,23 +17,54 @@ namespace flax::testing_cli {
 namespace {
 
 // "| `flax plan DOMAIN PROBLEM` | 0, 2, 11 | ..." -> {"plan": {0, 2, 11}}, for the table under
-// "## Per subcommand"; the code table under "# Exit codes" -> {"": codes}.
+// "## Per subcommand"; the code table under "# Exit codes" ("| 11 | `kUnsolvable` | ...") ->
+// {"": codes}. Parsed by hand: g++ 12 warns falsely inside std::regex in sanitizer builds.
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  if (line.size() < 2 || line[0] != '|') return out;
+  size_t start = 1;
+  for (size_t bar = 1; bar < line.size(); ++bar) {
+    if (line[bar] != '|' || line[bar - 1] == '\\') continue;  // "\|" is a bar inside a cell
+    std::string cell = line.substr(start, bar - start);
+    start = bar + 1;
+    const size_t first = cell.find_first_not_of(' ');
+    const size_t last = cell.find_last_not_of(' ');
+    out.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
+  }
+  return out;
+}
+
+// "0, 2, 11" -> {0, 2, 11}; nullopt unless the text is exactly such a list.
+std::optional<std::set<int>> code_list(const std::string& text) {
+  if (text.empty() || text.find_first_not_of("0123456789, ") != std::string::npos) {
+    return std::nullopt;
+  }
+  std::set<int> codes;
+  std::istringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) {
+    if (item.find_first_of("0123456789") == std::string::npos) return std::nullopt;
+    codes.insert(std::stoi(item));
+  }
+  return codes;
+}
+
 std::map<std::string, std::set<int>> documented_codes() {
   std::istringstream doc(slurp(source("docs/exit-codes.md")));
   std::map<std::string, std::set<int>> codes;
   std::string section, line;
-  const std::regex command_row(R"(^\| `flax ([a-z]+)[^`]*` \| ([0-9, ]+) \|)");
-  const std::regex code_row(R"(^\| ([0-9]+) \| `k[A-Za-z]+` \|)");
   while (std::getline(doc, line)) {
     if (line.rfind("## ", 0) == 0) section = line;
-    std::smatch match;
-    if (section == "## Per subcommand" && std::regex_search(line, match, command_row)) {
-      std::istringstream list(match[2].str());
-      for (std::string item; std::getline(list, item, ',');) {
-        codes[match[1].str()].insert(std::stoi(item));
-      }
-    } else if (section.empty() && std::regex_search(line, match, code_row)) {
-      codes[""].insert(std::stoi(match[1].str()));
+    const std::vector<std::string> row = cells(line);
+    if (row.size() < 2) continue;
+    if (section == "## Per subcommand" && row[0].rfind("`flax ", 0) == 0) {
+      // "`flax plan DOMAIN PROBLEM`" -> "plan": the lower-case word after "flax ".
+      size_t end = 6;
+      while (end < row[0].size() && row[0][end] >= 'a' && row[0][end] <= 'z') ++end;
+      const std::optional<std::set<int>> listed = code_list(row[1]);
+      if (end > 6 && listed) codes[row[0].substr(6, end - 6)].insert(listed->begin(), listed->end());
+    } else if (section.empty() && row[1].rfind("`k", 0) == 0) {
+      const std::optional<std::set<int>> listed = code_list(row[0]);
+      if (listed && listed->size() == 1) codes[""].insert(*listed->begin());
     }
   }
   return codes;
