@@ -25,7 +25,7 @@ option(FLAX_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${PROJECT_I
 option(FLAX_WERROR "Treat compiler warnings as errors" ${PROJECT_IS_TOP_LEVEL})
 option(FLAX_INSTALL "Generate the install rules and the CPack package" ${PROJECT_IS_TOP_LEVEL})
 option(FLAX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(FLAX_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
+option(FLAX_FUZZ "Build the libFuzzer targets (needs clang); alone: only them, for campaigns" OFF)
 
 # Directory-scoped, so an embedding project's own targets keep their flags.
 add_compile_options(-Wall -Wextra)
@@ -39,15 +39,24 @@ if(FLAX_SANITIZE)
   # The sanitizers' instrumentation makes g++ 12 report -Wmaybe-uninitialized falsely (inside
   # std::regex and std::optional, for example), and -Werror would turn that into a failed build.
   # The Release build keeps the warning, where it is reliable.
-  add_compile_options(-Wno-maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(${FLAX_SANITIZE_FLAGS})
 endif()
 
 set(FLAX_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The project's shared/ material")
 
-if(FLAX_FUZZ)
-  # The fuzz build (fuzz/, docs/hardening.md): the whole library instrumented for libFuzzer's
-  # coverage and the sanitizers, one fuzzer per reader; no tests, command or package.
+if(FLAX_FUZZ AND FLAX_SANITIZE)
+  # The test command's sanitizer build (scripts/test.sh): one clang build serves the tests under
+  # ASan+UBSan and the short fuzz runs. Only libFuzzer's cheap edge counters are compiled in (no
+  # comparison tracing), so the tests run at close to a plain sanitizer build's speed.
+  add_compile_options(-fsanitize-coverage=inline-8bit-counters,pc-table)
+  set(FLAX_INSTALL OFF)
+elseif(FLAX_FUZZ)
+  # The campaign build (fuzz/, docs/hardening.md): the whole library instrumented for libFuzzer's
+  # full coverage (comparisons traced too) and the sanitizers, one fuzzer per reader; no tests,
+  # command or package.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   set(FLAX_TESTS OFF)
@@ -135,17 +144,19 @@ endfunction()
 # several rooms share (state packing, bucket queue, id hash table, parallel-for).
 flax_room(base INTERNAL LINKS Threads::Threads)
 flax_room(pddl LINKS fmt::fmt HEADERS lifted_task.hpp errors.hpp names.hpp deadline.hpp)
+# jsonio: reading JSON other programs wrote, with Flax's errors (file:line:column, JSON paths).
+flax_room(jsonio INTERNAL USES pddl LINKS nlohmann_json::nlohmann_json)
 flax_room(ground USES pddl base HEADERS ground_task.hpp ground_restrict.hpp)
 flax_room(search USES ground base LINKS Threads::Threads)
 flax_room(plan USES pddl)
-flax_room(learn USES pddl LINKS Eigen3::Eigen nlohmann_json::nlohmann_json)
-flax_room(rules USES pddl LINKS nlohmann_json::nlohmann_json)
-flax_room(mazenamo USES pddl plan LINKS PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+flax_room(learn USES pddl jsonio LINKS Eigen3::Eigen nlohmann_json::nlohmann_json)
+flax_room(rules USES pddl jsonio LINKS nlohmann_json::nlohmann_json)
+flax_room(mazenamo USES pddl plan jsonio LINKS PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 flax_room(methods USES search plan learn rules LINKS Threads::Threads HEADERS run_record.hpp solve.hpp portfolio.hpp)
-flax_room(training USES methods learn mazenamo base)
+flax_room(training USES methods learn mazenamo base jsonio)
 flax_room(domains USES training methods plan pddl)
-flax_room(scene USES pddl plan methods mazenamo LINKS PkgConfig::CAIRO nlohmann_json::nlohmann_json)
-flax_room(harness USES methods base LINKS nlohmann_json::nlohmann_json ZLIB::ZLIB HEADERS slurm.hpp)
+flax_room(scene USES pddl plan methods mazenamo jsonio LINKS PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+flax_room(harness USES methods base jsonio LINKS nlohmann_json::nlohmann_json ZLIB::ZLIB HEADERS slurm.hpp)
 
 # The commit of the binary, for the record of every run (flax/run_record.hpp, build_commit()):
 # captured at configure time into a header only the record's writer includes.
@@ -205,7 +216,9 @@ if(FLAX_FUZZ)
     target_link_libraries(${name}_fuzzer PRIVATE flax_fuzz_targets)
     target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
   endforeach()
-  return()
+  if(NOT FLAX_SANITIZE)
+    return()
+  endif()
 endif()
 
 # The command: one file per subcommand; it may use every room, but only through public headers.

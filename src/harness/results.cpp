@@ -11,6 +11,7 @@
 
 #include "flax/harness.hpp"
 #include "flax/errors.hpp"
+#include "jsonio/read.hpp"
 
 namespace flax::harness {
 
@@ -86,15 +87,7 @@ T optional_field(const json& j, const char* name, T fallback) {
 }  // namespace
 
 Row row_from_json(std::string_view line, const std::string& where) {
-  json j;
-  try {
-    j = json::parse(line);
-  } catch (const json::parse_error& e) {
-    throw FlaxError(ExitCode::kBadInput, where + ": not a JSON row: " + e.what());
-  } catch (const json::out_of_range& e) {
-    // A number too large for its type (nlohmann out_of_range.406): bad input too.
-    throw FlaxError(ExitCode::kBadInput, where + ": not a JSON row: " + e.what());
-  }
+  const json j = jsonio::parse(line, where, "a JSON row of flax bench", false);
   if (!j.is_object()) throw FlaxError(ExitCode::kBadInput, where + ": not a JSON object");
   Row row;
   row.suite = field<std::string>(j, "suite", where);

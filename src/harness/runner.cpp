@@ -22,6 +22,7 @@
 #include "harness/progress.hpp"
 #include "flax/harness.hpp"
 #include "flax/errors.hpp"
+#include "jsonio/read.hpp"
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
 #include "flax/slurm.hpp"
@@ -127,13 +128,14 @@ std::string read_stats(const std::string& stats_path, Row* row, bool* plan_valid
   std::stringstream buffer;
   buffer << in.rdbuf();
   RunRecord stats;
+  json document;
   try {
-    stats = run_record_from_json(json::parse(buffer.str()));
-  } catch (const json::parse_error& e) {
-    return std::string("stats file is not JSON: ") + e.what();
-  } catch (const json::out_of_range& e) {
-    // A number too large for its type (nlohmann out_of_range.406): bad input too.
-    return std::string("stats file is not JSON: ") + e.what();
+    document = jsonio::parse(buffer.str(), stats_path, "a flax stats file");
+  } catch (const FlaxError& e) {
+    return e.what();  // names the file, the line and the column
+  }
+  try {
+    stats = run_record_from_json(document);
   } catch (const FlaxError& e) {
     return std::string("stats file: ") + e.what();
   }

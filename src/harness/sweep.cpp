@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "flax/errors.hpp"
+#include "jsonio/read.hpp"
 #include "flax/slurm.hpp"
 
 namespace flax::slurm {
@@ -150,15 +151,9 @@ Sweep read_sweep(const std::string& dir) {
   const std::string path = (fs::path(dir) / kSweepFile).string();
   std::ifstream in(path);
   if (!in) throw FlaxError(ExitCode::kBadInput, path + ": cannot read (not a sweep folder?)");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw FlaxError(ExitCode::kBadInput, path + ": not JSON: " + e.what());
-  } catch (const json::out_of_range& e) {
-    // A number too large for its type (nlohmann out_of_range.406): bad input too.
-    throw FlaxError(ExitCode::kBadInput, path + ": not JSON: " + e.what());
-  }
+  std::stringstream text;
+  text << in.rdbuf();
+  const json j = jsonio::parse(text.str(), path, "a sweep.json of flax bench --slurm");
   const std::string where = path + ": $";
   if (!j.is_object()) throw FlaxError(ExitCode::kBadInput, where + ": expected an object");
   if (member<std::string>(j, "format", where, "\"flax-sweep\"") != "flax-sweep" ||

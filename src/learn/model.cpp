@@ -12,6 +12,7 @@
 
 #include "flax/errors.hpp"
 #include "flax/learn.hpp"
+#include "jsonio/read.hpp"
 #include "learn/model_impl.hpp"
 
 namespace flax {
@@ -216,107 +217,99 @@ ImportanceModel ImportanceModel::load(const std::string& path,
 
 ImportanceModel ImportanceModel::from_json(const std::string& text, const std::string& label,
                                            const std::string& expected_domain) {
-  Json file;
-  try {
-    file = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    bad_model(label, std::string("not valid JSON (") + e.what() +
-                         "); the file may be truncated or damaged");
-  } catch (const Json::out_of_range& e) {
-    // A number too large for its type (nlohmann out_of_range.406): bad input too.
-    bad_model(label, std::string("not valid JSON (") + e.what() + ")");
+  const Json document = jsonio::parse<Json>(text, label, "a flax model file");
+  // Every error names the member: "FILE: bad model file: $.architecture.hidden: expected ...".
+  const jsonio::Node<Json> file(document, label, "bad model file: ");
+  if (!file.is_object() || file.string_or("format", "") != kFormatName) {
+    bad_model(label, std::string("\"format\" is not \"") + kFormatName + "\"");
   }
-  try {
-    if (!file.is_object() || file.value("format", "") != kFormatName)
-      bad_model(label, std::string("\"format\" is not \"") + kFormatName + "\"");
-    if (!file.contains("version") || !file["version"].is_number_integer())
-      bad_model(label, "missing integer \"version\"");
-    if (file["version"].get<int>() != kFormatVersion) {
-      bad_model(label, "format version " + std::to_string(file["version"].get<int>()) +
-                           " is not supported (this flax reads version " +
-                           std::to_string(kFormatVersion) + ")");
-    }
-    const std::string domain = lower(file.at("domain").get<std::string>());
-    if (!expected_domain.empty() && domain != lower(expected_domain)) {
-      bad_model(label, "the model is for domain '" + domain + "', not for domain '" +
-                           lower(expected_domain) + "'");
-    }
-    Vocabulary vocabulary;
-    const Json& vocab = file.at("vocabulary");
-    vocabulary.types = vocab.at("types").get<std::vector<std::string>>();
-    vocabulary.unary_predicates = vocab.at("unary_predicates").get<std::vector<std::string>>();
-    vocabulary.binary_predicates = vocab.at("binary_predicates").get<std::vector<std::string>>();
-
-    const Json& arch = file.at("architecture");
-    if (arch.value("network", "") != "ploi-encode-process-decode" ||
-        arch.value("mlp", "") != "linear-relu-linear-layernorm" ||
-        !arch.value("shared_core", false)) {
-      bad_model(label, "unknown architecture (expected the shared-core PLOI network)");
-    }
-    NetworkShape shape;
-    shape.hidden = arch.at("hidden").get<int>();
-    shape.latent = arch.at("latent").get<int>();
-    shape.rounds = arch.at("rounds").get<int>();
-    if (shape.hidden < 1 || shape.hidden > 4096 || shape.latent < 1 || shape.latent > 4096 ||
-        shape.rounds < 0 || shape.rounds > 64) {
-      bad_model(label, "architecture widths or rounds out of range");
-    }
-    if (arch.at("node_features").get<int>() != vocabulary.node_feature_size() ||
-        arch.at("edge_features").get<int>() != vocabulary.edge_feature_size()) {
-      bad_model(label, "feature sizes do not match the vocabulary");
-    }
-
-    ImportanceModel model(domain, vocabulary, shape, 0);
-    TrainingProvenance& p = model.provenance();
-    if (file.contains("training")) {
-      const Json& t = file["training"];
-      p.problem_sources = t.value("problem_sources", std::vector<std::string>{});
-      p.num_tasks = t.value("tasks", 0);
-      p.num_validation = t.value("validation_tasks", 0);
-      p.num_skipped = t.value("skipped_tasks", 0);
-      p.seed = t.value("seed", uint64_t{0});
-      p.epochs = t.value("epochs", 0);
-      p.batch_size = t.value("batch_size", 0);
-      p.learning_rate = t.value("learning_rate", 0.0);
-      p.positive_weight = t.value("positive_weight", 0.0);
-      p.final_train_loss = number_or_nan(t.value("final_train_loss", Json()));
-      p.final_validation_loss = number_or_nan(t.value("final_validation_loss", Json()));
-      p.best_epoch = t.value("best_epoch", 0);
-      p.label_engine = t.value("label_engine", "");
-      p.label_time_cap_seconds = t.value("label_time_cap_seconds", 0.0);
-    }
-
-    const Json& weights = file.at("weights");
-    if (!weights.is_object()) bad_model(label, "\"weights\" is not an object");
-    auto& params = model.impl_->network.parameters();
-    if (weights.size() != params.slots.size()) {
-      bad_model(label, "expected " + std::to_string(params.slots.size()) + " weight tensors, found " +
-                           std::to_string(weights.size()));
-    }
-    for (const learn::TensorSlot& slot : params.slots) {
-      if (!weights.contains(slot.name)) bad_model(label, "missing weight tensor '" + slot.name + "'");
-      const Json& tensor = weights[slot.name];
-      const auto dims = tensor.at("shape").get<std::vector<int>>();
-      if (dims.size() != 2 || dims[0] != slot.rows || dims[1] != slot.cols) {
-        bad_model(label, "weight tensor '" + slot.name + "' should have shape [" +
-                             std::to_string(slot.rows) + ", " + std::to_string(slot.cols) + "]");
-      }
-      const Json& values = tensor.at("values");
-      if (!values.is_array() || values.size() != slot.size()) {
-        bad_model(label, "weight tensor '" + slot.name + "' should hold " +
-                             std::to_string(slot.size()) + " numbers");
-      }
-      for (size_t i = 0; i < slot.size(); ++i) {
-        if (!values[i].is_number()) bad_model(label, "weight tensor '" + slot.name + "' holds a non-number");
-        const float value = values[i].get<float>();
-        if (!std::isfinite(value)) bad_model(label, "weight tensor '" + slot.name + "' is not finite");
-        params.values[slot.offset + i] = value;
-      }
-    }
-    return model;
-  } catch (const Json::exception& e) {
-    bad_model(label, std::string("unexpected structure (") + e.what() + ")");
+  const int64_t version = file["version"].integer();
+  if (version != kFormatVersion) {
+    bad_model(label, "format version " + std::to_string(version) +
+                         " is not supported (this flax reads version " +
+                         std::to_string(kFormatVersion) + ")");
   }
+  const std::string domain = lower(file["domain"].string());
+  if (!expected_domain.empty() && domain != lower(expected_domain)) {
+    bad_model(label, "the model is for domain '" + domain + "', not for domain '" +
+                         lower(expected_domain) + "'");
+  }
+  Vocabulary vocabulary;
+  const auto vocab = file["vocabulary"];
+  vocabulary.types = vocab["types"].strings();
+  vocabulary.unary_predicates = vocab["unary_predicates"].strings();
+  vocabulary.binary_predicates = vocab["binary_predicates"].strings();
+
+  const auto arch = file["architecture"];
+  if (arch.string_or("network", "") != "ploi-encode-process-decode" ||
+      arch.string_or("mlp", "") != "linear-relu-linear-layernorm" || !arch.has("shared_core") ||
+      !arch["shared_core"].boolean()) {
+    bad_model(label, "unknown architecture (expected the shared-core PLOI network)");
+  }
+  NetworkShape shape;
+  shape.hidden = static_cast<int>(arch["hidden"].integer(1, 4096));
+  shape.latent = static_cast<int>(arch["latent"].integer(1, 4096));
+  shape.rounds = static_cast<int>(arch["rounds"].integer(0, 64));
+  if (arch["node_features"].integer() != vocabulary.node_feature_size() ||
+      arch["edge_features"].integer() != vocabulary.edge_feature_size()) {
+    bad_model(label, "feature sizes do not match the vocabulary");
+  }
+
+  ImportanceModel model(domain, vocabulary, shape, 0);
+  TrainingProvenance& p = model.provenance();
+  if (file.has("training")) {
+    // Provenance only: read what is there, each value checked for its type.
+    const auto t = file["training"];
+    constexpr int64_t kMaxCount = std::numeric_limits<int>::max();
+    if (t.has("problem_sources")) p.problem_sources = t["problem_sources"].strings();
+    p.num_tasks = static_cast<int>(t.integer_or("tasks", 0, 0, kMaxCount));
+    p.num_validation = static_cast<int>(t.integer_or("validation_tasks", 0, 0, kMaxCount));
+    p.num_skipped = static_cast<int>(t.integer_or("skipped_tasks", 0, 0, kMaxCount));
+    p.seed = static_cast<uint64_t>(
+        t.integer_or("seed", 0, 0, std::numeric_limits<int64_t>::max()));
+    p.epochs = static_cast<int>(t.integer_or("epochs", 0, 0, kMaxCount));
+    p.batch_size = static_cast<int>(t.integer_or("batch_size", 0, 0, kMaxCount));
+    p.learning_rate = t.number_or("learning_rate", 0.0);
+    p.positive_weight = t.number_or("positive_weight", 0.0);
+    p.final_train_loss = t.has("final_train_loss") ? number_or_nan(t["final_train_loss"].json())
+                                                    : std::numeric_limits<double>::quiet_NaN();
+    p.final_validation_loss = t.has("final_validation_loss")
+                                  ? number_or_nan(t["final_validation_loss"].json())
+                                  : std::numeric_limits<double>::quiet_NaN();
+    p.best_epoch = static_cast<int>(t.integer_or("best_epoch", 0, 0, kMaxCount));
+    p.label_engine = t.string_or("label_engine", "");
+    p.label_time_cap_seconds = t.number_or("label_time_cap_seconds", 0.0);
+  }
+
+  const auto weights = file["weights"];
+  if (!weights.is_object()) weights.fail("expected an object of weight tensors");
+  auto& params = model.impl_->network.parameters();
+  if (weights.size() != params.slots.size()) {
+    bad_model(label, "expected " + std::to_string(params.slots.size()) + " weight tensors, found " +
+                         std::to_string(weights.size()));
+  }
+  for (const learn::TensorSlot& slot : params.slots) {
+    if (!weights.has(slot.name)) bad_model(label, "missing weight tensor '" + slot.name + "'");
+    const auto tensor = weights[slot.name];
+    const auto dims = tensor["shape"];
+    if (dims.size() != 2 || dims.at(0).integer() != slot.rows || dims.at(1).integer() != slot.cols) {
+      bad_model(label, "weight tensor '" + slot.name + "' should have shape [" +
+                           std::to_string(slot.rows) + ", " + std::to_string(slot.cols) + "]");
+    }
+    const auto values = tensor["values"];
+    if (!values.json().is_array() || values.size() != slot.size()) {
+      bad_model(label, "weight tensor '" + slot.name + "' should hold " +
+                           std::to_string(slot.size()) + " numbers");
+    }
+    for (size_t i = 0; i < slot.size(); ++i) {
+      const Json& entry = values.json()[i];
+      if (!entry.is_number()) values.at(i).fail("expected a number, got " + jsonio::kind_of(entry));
+      const float value = entry.template get<float>();
+      if (!std::isfinite(value)) values.at(i).fail("not a finite number");
+      params.values[slot.offset + i] = value;
+    }
+  }
+  return model;
 }
 
 double ImportanceQuality::recall() const {

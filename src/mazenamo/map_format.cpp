@@ -5,6 +5,7 @@
 
 #include "flax/errors.hpp"
 #include "flax/mazenamo.hpp"
+#include "jsonio/read.hpp"
 #include "mazenamo/internal.hpp"
 
 namespace flax::mazenamo {
@@ -238,21 +239,7 @@ std::string map_to_json(const Map& map) {
 }
 
 Map parse_map_json(std::string_view text, const std::string& file) {
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // Turn the byte offset into a line and column.
-    size_t offset = e.byte > 0 ? std::min<size_t>(e.byte - 1, text.size()) : 0;
-    int line = 1, column = 1;
-    for (size_t i = 0; i < offset; ++i) {
-      if (text[i] == '\n') { ++line; column = 1; } else { ++column; }
-    }
-    fail(file, line, column, "malformed JSON, expected a MazeNamo map object");
-  } catch (const nlohmann::json::out_of_range& e) {
-    // A number too large for its type (nlohmann out_of_range.406): bad input too.
-    throw FlaxError(ExitCode::kBadInput, file + ": not JSON: " + e.what());
-  }
+  const nlohmann::json json = jsonio::parse(text, file, "a MazeNamo map object");
   auto need = [&](const nlohmann::json& object, const char* key) -> const nlohmann::json& {
     if (!object.is_object() || !object.contains(key)) {
       fail(file, 0, 0, std::string("missing \"") + key + "\" in the MazeNamo map JSON");

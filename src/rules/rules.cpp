@@ -15,6 +15,7 @@
 
 #include "flax/errors.hpp"
 #include "flax/pddl.hpp"
+#include "jsonio/read.hpp"
 
 namespace flax {
 
@@ -36,33 +37,7 @@ class RuleReader {
   RuleReader(const std::string& file, const Domain& domain) : file_(file), domain_(domain) {}
 
   Json parse_root(std::string_view text) const {
-    Json root;
-    try {
-      root = Json::parse(text.begin(), text.end());
-    } catch (const Json::parse_error& error) {
-      // error.byte is the 1-based offset of the offending character; report it as line:column.
-      SourceLocation where{file_, 1, 1};
-      const size_t end = std::min<size_t>(error.byte == 0 ? 0 : error.byte - 1, text.size());
-      for (size_t i = 0; i < end; ++i) {
-        if (text[i] == '\n') {
-          ++where.line;
-          where.column = 1;
-        } else {
-          ++where.column;
-        }
-      }
-      std::string what = error.what();
-      // nlohmann's text reads "[json.exception.parse_error.101] parse error at line 1, column
-      // 5: syntax error ..."; keep what follows the position, which is ours to print.
-      const size_t column = what.find("column ");
-      const size_t detail = what.find(": ", column == std::string::npos ? 0 : column);
-      if (detail != std::string::npos) what = what.substr(detail + 2);
-      throw FlaxError(ExitCode::kBadInput,
-                      fmt::format("{}: malformed JSON: {}", where.str(), what));
-    } catch (const Json::out_of_range& e) {
-      // A number too large for its type (nlohmann out_of_range.406): bad input too.
-      throw FlaxError(ExitCode::kBadInput, fmt::format("{}: malformed JSON: {}", file_, e.what()));
-    }
+    const Json root = jsonio::parse<Json>(text, file_, "a JSON object of rules");
     if (!root.is_object()) {
       throw FlaxError(
           ExitCode::kBadInput,

@@ -8,6 +8,7 @@
 
 #include "flax/pddl.hpp"
 #include "flax/scene.hpp"
+#include "jsonio/read.hpp"
 #include "scene/internal.hpp"
 
 namespace flax::scene {
@@ -247,28 +248,7 @@ void check_scene(const Reader& reader, const Scene& scene) {
 
 Scene parse_scene(std::string_view text, const std::string& file) {
   Reader reader(file);
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& error) {
-    // nlohmann's byte offset, as line:column, so the place is easy to find.
-    size_t offset = std::min(error.byte, text.size());
-    int line = 1, column = 1;
-    for (size_t i = 0; i + 1 < offset; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    throw FlaxError(ExitCode::kBadInput, file + ":" + std::to_string(line) + ":" +
-                                             std::to_string(column) +
-                                             ": not JSON: " + error.what());
-  } catch (const json::out_of_range& e) {
-    // A number too large for its type (nlohmann out_of_range.406): bad input too.
-    throw FlaxError(ExitCode::kBadInput, file + ": not JSON: " + e.what());
-  }
+  const json doc = jsonio::parse(text, file, "a flax-scene file");
   if (!doc.is_object()) reader.fail("$", "expected an object (a flax-scene file)");
   reader.only_keys(
       doc, "$",

@@ -53,8 +53,15 @@ std::string cache_key(const std::string& domain_text, const std::string& problem
   return out.str();
 }
 
-std::optional<TaskLabel> read_cache(const fs::path& path, const LiftedTask& task,
-                                    const LabelOptions& options) {
+// What a cache file says, if it is a readable entry of this cache version and engine that still
+// holds for the options (a time limit recorded under a shorter cap does not: a longer cap might
+// succeed). A damaged or foreign entry reads as no entry: the task is labelled again.
+struct CacheEntry {
+  LabelStatus status = LabelStatus::kTimeLimit;
+  std::vector<std::string> important;  // object names, for kLabeled
+};
+
+std::optional<CacheEntry> read_cache_entry(const fs::path& path, const LabelOptions& options) {
   std::ifstream in(path);
   if (!in) return std::nullopt;
   try {
@@ -62,30 +69,38 @@ std::optional<TaskLabel> read_cache(const fs::path& path, const LiftedTask& task
     if (entry.at("version").get<int>() != kCacheVersion) return std::nullopt;
     if (entry.at("engine").get<std::string>() != options.engine) return std::nullopt;
     const std::string status = entry.at("status").get<std::string>();
-    TaskLabel label;
-    label.from_cache = true;
+    CacheEntry out;
     if (status == "time-limit") {
-      // A longer cap might succeed where the cached run did not.
       if (entry.at("time_cap_seconds").get<double>() < options.time_cap_seconds) return std::nullopt;
-      label.status = LabelStatus::kTimeLimit;
-      return label;
+      out.status = LabelStatus::kTimeLimit;
+    } else if (status == "unsolvable") {
+      out.status = LabelStatus::kUnsolvable;
+    } else if (status == "labeled") {
+      out.status = LabelStatus::kLabeled;
+      out.important = entry.at("important").get<std::vector<std::string>>();
+    } else {
+      return std::nullopt;
     }
-    if (status == "unsolvable") {
-      label.status = LabelStatus::kUnsolvable;
-      return label;
-    }
-    if (status != "labeled") return std::nullopt;
-    label.status = LabelStatus::kLabeled;
-    for (const auto& name : entry.at("important")) {
-      const auto object = task.find_object(name.get<std::string>());
-      if (!object) return std::nullopt;  // the entry does not belong to this task
-      label.important.push_back(*object);
-    }
-    std::sort(label.important.begin(), label.important.end());
-    return label;
+    return out;
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
+}
+
+std::optional<TaskLabel> read_cache(const fs::path& path, const LiftedTask& task,
+                                    const LabelOptions& options) {
+  const std::optional<CacheEntry> entry = read_cache_entry(path, options);
+  if (!entry) return std::nullopt;
+  TaskLabel label;
+  label.from_cache = true;
+  label.status = entry->status;
+  for (const std::string& name : entry->important) {
+    const auto object = task.find_object(name);
+    if (!object) return std::nullopt;  // the entry does not belong to this task
+    label.important.push_back(*object);
+  }
+  std::sort(label.important.begin(), label.important.end());
+  return label;
 }
 
 void write_cache(const fs::path& path, const std::string& problem_file, const LiftedTask& task,
@@ -240,22 +255,9 @@ std::optional<LabelStatus> cached_label_status(const std::string& domain_text,
   if (options.cache_dir.empty()) return std::nullopt;
   const fs::path path = fs::path(options.cache_dir) /
                         (cache_key(domain_text, read_file(problem_path), options.engine) + ".json");
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
-  try {
-    const nlohmann::json entry = nlohmann::json::parse(in);
-    if (entry.at("version").get<int>() != kCacheVersion) return std::nullopt;
-    if (entry.at("engine").get<std::string>() != options.engine) return std::nullopt;
-    const std::string status = entry.at("status").get<std::string>();
-    if (status == "labeled" && entry.at("important").is_array()) return LabelStatus::kLabeled;
-    if (status == "unsolvable") return LabelStatus::kUnsolvable;
-    if (status == "time-limit" &&
-        entry.at("time_cap_seconds").get<double>() >= options.time_cap_seconds) {
-      return LabelStatus::kTimeLimit;
-    }
-  } catch (const nlohmann::json::exception&) {
-  }
-  return std::nullopt;
+  const std::optional<CacheEntry> entry = read_cache_entry(path, options);
+  if (!entry) return std::nullopt;
+  return entry->status;
 }
 
 std::vector<std::string> problem_files(const std::vector<std::string>& paths) {

@@ -148,7 +148,7 @@ TEST_F(RunnerTest, PlannerFailuresKeepTheirStatus) {
 TEST_F(RunnerTest, MissingOrGarbledStatsIsAFailedRowWithTheReason) {
   Row garbled = run("garbled");
   EXPECT_EQ(garbled.status, RunStatus::kBadStats);
-  EXPECT_NE(garbled.error.find("not JSON"), std::string::npos) << garbled.error;
+  EXPECT_NE(garbled.error.find("malformed JSON, expected a flax stats file"), std::string::npos) << garbled.error;
   Row weird = run("weird");
   EXPECT_EQ(weird.status, RunStatus::kBadStats);
   EXPECT_NE(weird.error.find("unknown status \"happy\""), std::string::npos) << weird.error;

@@ -152,8 +152,8 @@ TEST(ModelFile, RefusesDamagedOrForeignFiles) {
   const ImportanceModel model = train_importance_model(set.examples, quick_options(1));
   const std::string text = model.to_json();
   expect_bad_model(text, "mazenamo", "for domain 'chain'");
-  expect_bad_model(text.substr(0, text.size() / 2), "", "truncated");
-  expect_bad_model("", "", "not valid JSON");
+  expect_bad_model(text.substr(0, text.size() / 2), "", "malformed JSON, expected a flax model file: syntax error");
+  expect_bad_model("", "", "model.json:1:1: malformed JSON");
   auto edited = [&](const std::function<void(nlohmann::ordered_json&)>& edit) {
     nlohmann::ordered_json file = nlohmann::ordered_json::parse(text);
     edit(file);
@@ -164,13 +164,13 @@ TEST(ModelFile, RefusesDamagedOrForeignFiles) {
   expect_bad_model(
       edited([](auto& f) { f["weights"]["decoder.weight"]["shape"] = {16, 2}; }), "", "shape");
   expect_bad_model(edited([](auto& f) { f["weights"]["decoder.bias"]["values"][0] = "x"; }), "",
-                   "non-number");
+                   "bad model file: $.weights.decoder.bias.values[0]: expected a number, got string");
   expect_bad_model(edited([](auto& f) { f["weights"].erase("decoder.bias"); }), "",
                    "weight tensors");
   expect_bad_model(edited([](auto& f) { f["vocabulary"]["types"].push_back("extra"); }), "",
                    "feature sizes");
   expect_bad_model(edited([](auto& f) { f["architecture"]["hidden"] = "wide"; }), "",
-                   "unexpected structure");
+                   "bad model file: $.architecture.hidden: expected an integer from 1 to 4096, got string");
   EXPECT_THROW(ImportanceModel::load("/nonexistent/flax/model.json"), FlaxError);
 }
 

@@ -89,7 +89,9 @@ TEST(MapText, ReportsPositions) {
 
 TEST(MapJson, ReportsErrors) {
   EXPECT_EQ(error_of("{\n  \"size\": 3,\n  oops\n}", true),
-            "m.json:3:3: malformed JSON, expected a MazeNamo map object");
+            "m.json:3:3: malformed JSON, expected a MazeNamo map object: syntax error while "
+            "parsing object key - invalid literal; last read: '3,<U+000A>  o'; expected string "
+            "literal");
   EXPECT_NE(error_of("{\"size\": 3}", true).find("missing \"grid\""), std::string::npos);
   EXPECT_NE(error_of("{\"size\":3,\"grid\":[\"###\",\"#.#\",\"###\"],\"robot\":{\"row\":1,\"col\":"
                      "1,\"heading\":\"north\"},\"goal\":{\"row\":1,\"col\":1}}",

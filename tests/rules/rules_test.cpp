@@ -353,10 +353,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadRule{
             "json_ends_early",
             "{\"rule0\": {\"precond\": {\"islight\": [0]},\n  \"delete_objects\": [0]",
-            ":2:24: malformed JSON: syntax error while parsing object - unexpected end of input; "
+            ":2:24: malformed JSON, expected a JSON object of rules: syntax error while parsing object - unexpected end of input; "
             "expected '}'"},
         BadRule{"json_stray_bracket", "{\"rule0\": {\"precond\": {\"islight\": [0]} ] }",
-                ":1:40: malformed JSON: syntax error while parsing object - unexpected ']'; "
+                ":1:40: malformed JSON, expected a JSON object of rules: syntax error while parsing object - unexpected ']'; "
                 "expected '}'"},
         BadRule{"not_an_object", "[1, 2]", ": expected a JSON object of rules, got array"},
         BadRule{"unknown_predicate", R"({"r": {"precond": {"isround": [0]}}})",
@@ -419,7 +419,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadRule{
             "json_ends_early", R"({"oat": {"cond": [[0], [1]], "cmpl": [[1], [0]])",
-            ":1:48: malformed JSON: syntax error while parsing object - unexpected end of input; "
+            ":1:48: malformed JSON, expected a JSON object of rules: syntax error while parsing object - unexpected end of input; "
             "expected '}'"},
         BadRule{"unknown_predicate", R"({"loc-empty": {"cond": [[0]], "cmpl": [[0]]}})",
                 ": rule loc-empty: the rule names predicate 'loc-empty', which domain "
