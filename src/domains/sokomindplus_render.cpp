@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "flax/domains.hpp"
+#include "base/markup.hpp"
 
 namespace flax::domains {
 
@@ -19,28 +20,6 @@ constexpr const char* kWall = "#37474f";
 constexpr const char* kFloor = "#fafafa";
 constexpr const char* kRobot = "#212121";
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -112,7 +91,7 @@ std::string render_sokomindplus_html(const std::vector<SokoGrid>& states,
                           i == 0 ? "" : " hidden", render_sokomindplus_svg(states[i]));
   }
   std::string steps = "<li>(initial state)</li>\n";
-  for (const std::string& action : actions) steps += "<li>" + escape(action) + "</li>\n";
+  for (const std::string& action : actions) steps += "<li>" + markup_escape(action) + "</li>\n";
   return fmt::format(R"(<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>{0}</title>
 <style>
@@ -162,7 +141,7 @@ document.addEventListener('keydown', e => {{
 show(0);
 </script></body></html>
 )",
-                     escape(title), frames, states.size() - 1, kWall, kGoalColours[0], kClutter,
+                     markup_escape(title), frames, states.size() - 1, kWall, kGoalColours[0], kClutter,
                      kRobot, steps);
 }
 

@@ -8,6 +8,7 @@
 
 #include "flax/harness.hpp"
 #include "flax/methods.hpp"
+#include "base/markup.hpp"
 
 namespace flax::harness {
 
@@ -339,19 +340,6 @@ const char* method_color(const std::string& method, size_t index) {
   return palette[5 + index % 5];
 }
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string tick_label(double value) {
   std::ostringstream out;
@@ -383,7 +371,7 @@ std::string render_svg(const Report& report, bool log_time) {
     const char* color = method_color(report.methods[m], m);
     out << "<line x1=\"" << legend_x << "\" y1=\"18\" x2=\"" << legend_x + 24
         << "\" y2=\"18\" stroke=\"" << color << "\" stroke-width=\"2.5\"/>\n";
-    out << "<text x=\"" << legend_x + 30 << "\" y=\"22\">" << xml_escape(report.methods[m])
+    out << "<text x=\"" << legend_x + 30 << "\" y=\"22\">" << markup_escape(report.methods[m])
         << "</text>\n";
     legend_x += 40 + 8 * static_cast<double>(report.methods[m].size()) + 16;
   }
@@ -416,7 +404,7 @@ std::string render_svg(const Report& report, bool log_time) {
     auto y_of = [&](double fraction) { return oy + kTop + (1 - fraction) * plot_h; };
 
     out << "<g>\n<text x=\"" << ox + kLeft + plot_w / 2 << "\" y=\"" << oy + 20
-        << "\" text-anchor=\"middle\" font-weight=\"bold\">" << xml_escape(table.suite) << " ("
+        << "\" text-anchor=\"middle\" font-weight=\"bold\">" << markup_escape(table.suite) << " ("
         << tick_label(table.budget) << " s budget)</text>\n";
     // Grid and ticks.
     for (int i = 0; i <= 5; ++i) {
@@ -466,7 +454,7 @@ std::string render_svg(const Report& report, bool log_time) {
       }
       path << " L" << x_of(budget) << "," << y_of(static_cast<double>(times.size()) / runs);
       out << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << method_color(method, m)
-          << "\" stroke-width=\"2\"><title>" << xml_escape(method) << ": "
+          << "\" stroke-width=\"2\"><title>" << markup_escape(method) << ": "
           << times.size() << "/" << data->second.second << " solved</title></path>\n";
     }
     out << "</g>\n";

@@ -9,6 +9,7 @@
 #include "flax/errors.hpp"
 #include "flax/mazenamo.hpp"
 #include "mazenamo/internal.hpp"
+#include "base/markup.hpp"
 
 namespace flax::mazenamo {
 
@@ -40,19 +41,6 @@ void append_json_string(std::string* out, const std::string& text) {
   out->push_back('"');
 }
 
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 char terrain_code(Terrain terrain) {
   switch (terrain) {
@@ -395,7 +383,7 @@ std::string render_html(const std::vector<Map>& states, const std::vector<std::s
   data += "}";
 
   std::string page = kPage;
-  replace_all(&page, "%TITLE%", html_escape(title));
+  replace_all(&page, "%TITLE%", markup_escape(title));
   replace_all(&page, "%HEAVY%", std::to_string(kHeavyInset));
   replace_all(&page, "%LIGHT%", std::to_string(kLightInset));
   replace_all(&page, "%STACKED%", std::to_string(kStackedLightInset));

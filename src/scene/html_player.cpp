@@ -8,6 +8,7 @@
 
 #include "flax/scene.hpp"
 #include "scene/internal.hpp"
+#include "base/markup.hpp"
 
 namespace flax::scene {
 
@@ -32,28 +33,6 @@ std::string script_json(const nlohmann::json& value) {
   return out;
 }
 
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 nlohmann::json corners(const Rect& rect) {
   nlohmann::json out = nlohmann::json::array();
@@ -204,10 +183,10 @@ std::string render_scene_html(const Scene& scene, const std::string& skills_file
     add_frame(f);
   }
   std::string page;
-  page += "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + html_escape(title) +
+  page += "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + markup_escape(title) +
           "</title>\n<style>body{font-family:sans-serif;margin:12px}#step{font-family:monospace;"
           "margin:6px 0}canvas{border:1px solid #ccc}</style></head><body>\n";
-  page += "<h3>" + html_escape(title) + "</h3>\n";
+  page += "<h3>" + markup_escape(title) + "</h3>\n";
   page +=
       "<div><button id=\"play\">play/pause</button> <button id=\"prev\">&lt;</button> "
       "<button id=\"next\">&gt;</button> <input id=\"slider\" type=\"range\" min=\"0\" "

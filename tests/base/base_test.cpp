@@ -9,6 +9,7 @@
 
 #include "base/bucket_queue.hpp"
 #include "base/id_hash_table.hpp"
+#include "base/markup.hpp"
 #include "base/parallel_for.hpp"
 #include "base/state_packing.hpp"
 
@@ -151,3 +152,10 @@ TEST(ParallelFor, FalseStops) {
 
 }  // namespace
 }  // namespace flax::base
+
+TEST(MarkupEscape, ReplacesWhatMarkupWouldReadAsItsOwn) {
+  EXPECT_EQ(flax::markup_escape("box <b> & \"lid\" 'x'"),
+            "box &lt;b&gt; &amp; &quot;lid&quot; &#39;x&#39;");
+  EXPECT_EQ(flax::markup_escape("plain-name_1"), "plain-name_1");
+  EXPECT_EQ(flax::markup_escape(""), "");
+}

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cli_units/run_flax.hpp"
+#include "cli_fixture.hpp"
 
 namespace flax::testing_cli {
 namespace {

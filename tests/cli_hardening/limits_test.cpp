@@ -9,7 +9,7 @@
 #include <chrono>
 #include <string>
 
-#include "cli_units/run_flax.hpp"
+#include "cli_fixture.hpp"
 
 namespace flax::testing_cli {
 namespace {

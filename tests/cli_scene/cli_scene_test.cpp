@@ -2,6 +2,8 @@
 // files written, exit codes, messages, the plan validated by `flax validate`, and the HTML skill
 // player run in headless Chromium.
 #include <gtest/gtest.h>
+
+#include "cli_fixture.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,48 +21,19 @@ namespace fs = std::filesystem;
 const std::string kExamples = std::string(FLAX_SOURCE_DIR) + "/data/examples/";
 const std::string kDomain = std::string(FLAX_SOURCE_DIR) + "/data/domains/mazenamo.pddl";
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using flax::testing_cli::quote;
+using flax::testing_cli::slurp;
 
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      out += "'\\''";
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
-}
-
-class FlaxScene : public ::testing::Test {
+// The shared fixture (tests/cli_fixture.hpp), with the exit code returned and the output kept.
+class FlaxScene : public ::flax::testing_cli::CliTest {
  protected:
-  void SetUp() override {
-    ASSERT_TRUE(fs::exists(FLAX_BINARY)) << "build the flax target first: " << FLAX_BINARY;
-    dir_ = fs::temp_directory_path() /
-           ("flax_cli_scene_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   int flax(const std::string& args) {
-    std::string command =
-        quote(FLAX_BINARY) + " " + args + " >" + quote(path("out")) + " 2>" + quote(path("err"));
-    int status = std::system(command.c_str());
-    out_ = slurp(path("out"));
-    err_ = slurp(path("err"));
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const ::flax::testing_cli::Result run = CliTest::flax(args);
+    out_ = run.out;
+    err_ = run.err;
+    return run.code;
   }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
-  fs::path dir_;
   std::string out_, err_;
 };
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "cli_units/run_flax.hpp"
+#include "cli_fixture.hpp"
 #include "flax/errors.hpp"
 
 namespace flax::testing_cli {

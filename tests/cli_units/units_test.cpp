@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cli/options.hpp"
-#include "cli_units/run_flax.hpp"
+#include "cli_fixture.hpp"
 
 namespace flax::testing_cli {
 namespace {

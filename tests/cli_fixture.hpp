@@ -41,7 +41,7 @@ class CliTest : public ::testing::Test {
   void SetUp() override {
     ASSERT_TRUE(std::filesystem::exists(FLAX_BINARY)) << "build the flax target first";
     dir_ = std::filesystem::temp_directory_path() /
-           ("flax_cli_units_" + std::to_string(::getpid()) + "_" +
+           ("flax_cli_" + std::to_string(::getpid()) + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
