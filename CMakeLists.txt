@@ -230,6 +230,11 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/cli ${cli_dir}/cli SYMBOLIC)
 target_include_directories(flax PRIVATE ${cli_dir})
 set(FLAX_LAYERING_EXCEPTIONS "")
 target_link_libraries(flax PRIVATE flax::flax)
+if(FLAX_SANITIZE)
+  # What the command and its tests check for a sanitizer build, whichever compiler made it (g++
+  # says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer)).
+  target_compile_definitions(flax PRIVATE FLAX_SANITIZED=1)
+endif()
 
 if(FLAX_INSTALL)
   include(${PROJECT_SOURCE_DIR}/cmake/FlaxInstall.cmake)
@@ -241,6 +246,10 @@ if(FLAX_TESTS)
   # dependency of the planner library (which does not link MazeNamo or cairo).
   target_link_libraries(test_methods PRIVATE flax_mazenamo)
   target_link_libraries(test_fuzz PRIVATE flax_fuzz_targets)
+  if(FLAX_SANITIZE)
+    target_compile_definitions(test_cli_hardening PRIVATE FLAX_SANITIZED=1)
+    target_compile_definitions(test_cli_bench PRIVATE FLAX_SANITIZED=1)
+  endif()
 endif()
 
 # Micro-benchmarks: one executable per file of bench/ (white-box: they see src/).

@@ -121,7 +121,7 @@ void BudgetGuard::watch() {
 
 int finish(int code) {
   std::fflush(nullptr);
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(FLAX_SANITIZED)
   std::_Exit(code);
 #endif
   return code;

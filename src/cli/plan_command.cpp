@@ -342,7 +342,7 @@ void print_result(const PlanOptions& options, const PlanOutcome& outcome, int ob
 // both exit 22.
 void cap_address_space(int64_t megabytes) {
   if (megabytes <= 0) return;
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(FLAX_SANITIZED)
   // Sanitizer builds reserve terabytes of shadow memory: only the search's resident-set check
   // (MethodOptions::memory_limit_mb) applies there.
   return;

@@ -215,10 +215,14 @@ class Gnn {
     ws.d_edges0 = ws.d_edges;
     if (dims_.rounds > 0) {
       dv.middleRows(0, l).noalias() += ws.nodes0.transpose() * ws.sum_d_node_hidden;
-      params_.gradient(node_first.bias_offset(), 1, h) += ws.sum_d_node_hidden.colwise().sum();
+      if (ws.sum_d_node_hidden.rows() > 0) {
+        params_.gradient(node_first.bias_offset(), 1, h) += ws.sum_d_node_hidden.colwise().sum();
+      }
       ws.d_nodes0.noalias() += ws.sum_d_node_hidden * v.middleRows(0, l).transpose();
       dw.middleRows(4 * l, l).noalias() += ws.edges0.transpose() * ws.sum_d_edge_hidden;
-      params_.gradient(edge_first.bias_offset(), 1, h) += ws.sum_d_edge_hidden.colwise().sum();
+      if (ws.sum_d_edge_hidden.rows() > 0) {
+        params_.gradient(edge_first.bias_offset(), 1, h) += ws.sum_d_edge_hidden.colwise().sum();
+      }
       ws.d_edges0.noalias() += ws.sum_d_edge_hidden * w.middleRows(4 * l, l).transpose();
       dw.middleRows(0, l).noalias() += ws.nodes0.transpose() * ws.sum_d_receiver;
       dw.middleRows(2 * l, l).noalias() += ws.nodes0.transpose() * ws.sum_d_sender;

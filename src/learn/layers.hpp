@@ -119,7 +119,9 @@ class Linear {
   void backward(Parameters<T>& params, const Eigen::MatrixBase<Input>& x, const Matrix<T>& dy,
                 Matrix<T>* dx) const {
     params.gradient(weight_, in_, out_).noalias() += x.transpose() * dy;
-    params.gradient(bias_, 1, out_) += dy.colwise().sum();
+    // Eigen's column sums of a matrix without rows offset its null data pointer (undefined
+    // behaviour that clang's UBSan reports); with no rows there is nothing to add.
+    if (dy.rows() > 0) params.gradient(bias_, 1, out_) += dy.colwise().sum();
     if (dx != nullptr) dx->noalias() = dy * weight(params).transpose();
   }
 

@@ -42,7 +42,7 @@ Result run_shell(const std::string& command) {
 std::string flax() { return FLAX_BINARY; }
 
 // Sanitizer builds reserve terabytes of address space: no RLIMIT_AS for them.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(FLAX_SANITIZED)
 constexpr const char* kMemory = " --memory-limit 0";
 #else
 constexpr const char* kMemory = "";

@@ -55,7 +55,7 @@ TEST_F(Limits, ATaskThatCannotBeSolvedInTimeEndsAtItsBudget) {
 }
 
 TEST_F(Limits, GroundingBeyondTheMemoryLimitEndsWithExit22AndAMessage) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(FLAX_SANITIZED)
   GTEST_SKIP() << "RLIMIT_AS (--memory-limit) cannot apply under AddressSanitizer, which "
                   "reserves terabytes of address space";
 #else
