@@ -6,7 +6,7 @@
 //   flax train --evaluate --domain D --problems DIR... [--model MODEL] [--limit 30]
 //              [--time-cap 10]
 //
-// Labels come from astar-lmcut under the per-task time cap, on --threads threads; tasks that time
+// Labels come from astar-lmcut-pdb under the per-task time cap, on --threads threads; tasks that time
 // out (or are unsolvable) are skipped and counted. Labels are cached per problem (keyed by a
 // hash of the domain and problem texts) in --label-cache, by default $XDG_CACHE_HOME/flax/labels
 // (~/.cache/flax/labels). Progress (labels, then one line per epoch with the train and
@@ -260,7 +260,7 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--batch-size", options->batch_size, "graphs per batch (default 16)");
   app.add_option("--learning-rate", options->learning_rate, "Adam's learning rate (default 1e-3)");
   app.add_option("--time-cap", options->time_cap,
-                 "time per task for the astar-lmcut labels: 120, 2m, 0.5 ... (default 120s; 10s "
+                 "time per task for the astar-lmcut-pdb labels: 120, 2m, 0.5 ... (default 120s; 10s "
                  "with --evaluate)")
       ->transform(Duration());
   app.add_option("--label-cache", options->label_cache,

@@ -65,6 +65,16 @@ std::unique_ptr<Heuristic> make_hff(const GroundTask& task,
 // Admissible LM-cut (Helmert & Domshlak 2009).
 std::unique_ptr<Heuristic> make_lmcut(const GroundTask& task,
                                       CostType cost_type = CostType::kNormal);
+// A projection first, then LM-cut on the costs the projection leaves: h = h^P(s) + LM-cut(s)
+// under c - c_P, where c_P are the projection's saturated costs (the least costs that keep its
+// goal distances). c_P + (c - c_P) = c, a cost partitioning, so the sum is admissible; LM-cut
+// then finds fewer cuts, as the operators the projection pays for are free. The pattern is
+// select_pattern() (projection.hpp) within `max_states` abstract states: on MazeNamo the robot's
+// position and direction, whose turns and moves the delete relaxation counts poorly.
+inline constexpr int64_t kDefaultLmCutPdbStates = 1000;
+std::unique_ptr<Heuristic> make_lmcut_pdb(const GroundTask& task,
+                                          CostType cost_type = CostType::kNormal,
+                                          int64_t max_states = kDefaultLmCutPdbStates);
 // LAMA's landmark count: RHW-style landmarks and orderings from the relaxed planning graph,
 // reached-landmark tracking along paths, preferred operators that achieve needed landmarks
 // (falling back to relaxed-plan operators). It counts landmarks, so reads no operator cost.

@@ -7,6 +7,9 @@
 // cost in two cuts, which would lose admissibility. h^max propagates per effect all the same.
 // After each cut only the cut operators got cheaper, so h^max is repaired by a decrease-only
 // Dijkstra that starts at their effects instead of being recomputed from scratch.
+//
+// make_lmcut_pdb(): a projection (projection.hpp) is evaluated first on the task's costs, and
+// LM-cut runs on the costs its saturated cost function leaves; the two values add up.
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -18,64 +21,112 @@
 #include "base/bucket_queue.hpp"
 #include "search/heuristic.hpp"
 #include "search/delete_relaxation.hpp"
+#include "search/projection.hpp"
 
 namespace flax::search {
 namespace {
-
-constexpr int64_t kInfinity = std::numeric_limits<int64_t>::max() / 4;
 
 // Buckets up to 2^20: h^max keys under general action costs are rarely larger.
 using HmaxQueue = base::BucketQueue<int64_t{1} << 20>;
 
 enum Zone : uint8_t { kUnmarked = 0, kGoalZone = 1, kBeforeGoalZone = 2 };
 
+// Value: the type of costs and h^max values, int32_t when every sum of operator costs fits
+// (make_lmcut() checks), else int64_t. Everything an evaluation reads about one operator sits
+// in one record, and its preconditions and effects in one stretch of `lists_`: the repair and
+// the cut search follow linked lists in no memory order, and one or two cache lines per
+// operator instead of seven is most of their time.
+template <typename Value>
 class LmCutHeuristic final : public Heuristic {
  public:
-  LmCutHeuristic(const GroundTask& task, CostType cost_type)
-      : task_(task), relaxed_(RelaxedTask::build(task, /*artificial=*/true, cost_type)) {
-    const int32_t props = relaxed_.num_props;
-    const int32_t ops = relaxed_.num_ops;
-    cost_.resize(ops);
-    op_value_.resize(ops);
+  static constexpr Value kInfinity = std::numeric_limits<Value>::max() / 4;
+
+  // pdb_states > 0: a projection within that many abstract states first (make_lmcut_pdb()).
+  LmCutHeuristic(const GroundTask& task, CostType cost_type, int64_t pdb_states) {
+    RelaxedTask relaxed = RelaxedTask::build(task, /*artificial=*/true, cost_type,
+                                             RelaxedTask::Achievers::kIndexed);
+    if (pdb_states > 0) {
+      // The projection first, on the task's costs; LM-cut gets what its saturated costs leave.
+      first_ = std::make_unique<Projection>(task, select_pattern(task, pdb_states));
+      std::vector<int64_t> costs(task.operators.size());
+      for (size_t o = 0; o < costs.size(); ++o) costs[o] = relaxed.cost[o];
+      first_distance_ = first_->goal_distances(costs);
+      const std::vector<int64_t> saturated =
+          first_->saturated_costs(first_distance_, task.num_operators());
+      for (size_t o = 0; o < costs.size(); ++o) relaxed.cost[o] -= saturated[o];
+    }
+    num_props_ = relaxed.num_props;
+    true_prop_ = relaxed.true_prop;
+    goal_prop_ = relaxed.goal_prop;
+    fact_offset_ = relaxed.fact_offset;
+    const int32_t ops = relaxed.num_ops;
+    ops_.resize(ops);
+    base_cost_.resize(ops);
+    num_pre_.resize(ops);
+    for (int32_t o = 0; o < ops; ++o) {
+      Op& op = ops_[o];
+      op.pre_begin = static_cast<int32_t>(lists_.size());
+      lists_.insert(lists_.end(), relaxed.pre.begin() + relaxed.pre_begin[o],
+                    relaxed.pre.begin() + relaxed.pre_begin[o + 1]);
+      op.eff_begin = static_cast<int32_t>(lists_.size());
+      lists_.insert(lists_.end(), relaxed.eff.begin() + relaxed.eff_begin[o],
+                    relaxed.eff.begin() + relaxed.eff_begin[o + 1]);
+      op.eff_end = static_cast<int32_t>(lists_.size());
+      base_cost_[o] = static_cast<Value>(relaxed.cost[o]);
+      num_pre_[o] = relaxed.pre_begin[o + 1] - relaxed.pre_begin[o];
+    }
+    pre_of_begin_ = relaxed.pre_of_begin;
+    pre_of_ = relaxed.pre_of;
+    ach_begin_ = relaxed.ach_begin;
+    ach_ = relaxed.ach;
     unsatisfied_.resize(ops);
-    supporter_.resize(ops);
-    next_supported_.resize(ops);
-    prev_supported_.resize(ops);
-    first_supported_.resize(props);
-    hmax_.resize(props);
-    zone_.resize(props);
+    first_supported_.resize(num_props_);
+    hmax_.resize(num_props_);
+    zone_.resize(num_props_);
     state_props_.reserve(task.variables.size() + 1);
   }
 
-  std::string name() const override { return "lmcut"; }
+  std::string name() const override { return first_ ? "pdb+lmcut" : "lmcut"; }
 
   int64_t evaluate(StateView state, StateId /*id*/, std::vector<int32_t>* /*preferred*/) override {
     state_props_.clear();
-    state_props_.push_back(relaxed_.true_prop);
-    for (size_t v = 0; v < state.size(); ++v) {
-      state_props_.push_back(relaxed_.fact(static_cast<int32_t>(v), state[v]));
+    state_props_.push_back(true_prop_);
+    for (size_t v = 0; v < state.size(); ++v) state_props_.push_back(fact_offset_[v] + state[v]);
+    int64_t h = 0;
+    if (first_) {
+      h = first_distance_[static_cast<size_t>(first_->abstract_state(state))];
+      if (h == kNoPath) return kDeadEnd;
     }
     compute_hmax();
-    const int32_t goal = relaxed_.goal_prop;
-    if (hmax_[goal] >= kInfinity) return kDeadEnd;
-    int64_t h = 0;
-    while (hmax_[goal] != 0) {
+    if (hmax_[goal_prop_] >= kInfinity) return kDeadEnd;
+    while (hmax_[goal_prop_] != 0) {
       mark_goal_zone();
       find_cut();
-      int64_t cut_cost = kInfinity;
-      for (int32_t op : cut_) cut_cost = std::min(cut_cost, cost_[op]);
+      Value cut_cost = kInfinity;
+      for (int32_t op : cut_) cut_cost = std::min(cut_cost, ops_[op].cost);
       h += cut_cost;
-      for (int32_t op : cut_) cost_[op] -= cut_cost;
+      for (int32_t op : cut_) ops_[op].cost -= cut_cost;
       repair_hmax();
     }
     return h;
   }
 
  private:
-  void relax_effects(int32_t op) {
-    const int64_t value = op_value_[op];
-    for (int32_t i = relaxed_.eff_begin[op]; i < relaxed_.eff_begin[op + 1]; ++i) {
-      int32_t effect = relaxed_.eff[i];
+  struct Op {
+    int32_t pre_begin = 0;  // preconditions: lists_[pre_begin, eff_begin)
+    int32_t eff_begin = 0;  // effects: lists_[eff_begin, eff_end)
+    int32_t eff_end = 0;
+    int32_t supporter = -1;  // -1 while the operator is unreached
+    int32_t next = -1;       // the next operator with the same supporter, -1 for none
+    int32_t prev = -1;       // the previous one, -1 at the head of the list
+    Value cost = 0;          // reduced by the cuts found so far
+    Value value = 0;         // h^max of the supporter plus the current cost
+  };
+
+  void relax_effects(const Op& op) {
+    const Value value = op.value;
+    for (int32_t i = op.eff_begin; i < op.eff_end; ++i) {
+      const int32_t effect = lists_[i];
       if (value < hmax_[effect]) {
         hmax_[effect] = value;
         queue_.push(value, effect);
@@ -83,37 +134,38 @@ class LmCutHeuristic final : public Heuristic {
     }
   }
 
-  void link_supporter(int32_t op, int32_t prop) {
-    supporter_[op] = prop;
+  void link_supporter(int32_t o, int32_t prop) {
+    Op& op = ops_[o];
+    op.supporter = prop;
     const int32_t head = first_supported_[prop];
-    next_supported_[op] = head;
-    prev_supported_[op] = -1;
-    if (head >= 0) prev_supported_[head] = op;
-    first_supported_[prop] = op;
+    op.next = head;
+    op.prev = -1;
+    if (head >= 0) ops_[head].prev = o;
+    first_supported_[prop] = o;
   }
 
-  void unlink_supporter(int32_t op) {
-    const int32_t prev = prev_supported_[op];
-    const int32_t next = next_supported_[op];
-    if (prev >= 0) {
-      next_supported_[prev] = next;
+  void unlink_supporter(int32_t o) {
+    const Op& op = ops_[o];
+    if (op.prev >= 0) {
+      ops_[op.prev].next = op.next;
     } else {
-      first_supported_[supporter_[op]] = next;
+      first_supported_[op.supporter] = op.next;
     }
-    if (next >= 0) prev_supported_[next] = prev;
+    if (op.next >= 0) ops_[op.next].prev = op.prev;
   }
 
   // h^max from scratch with original costs. An operator's supporter is the precondition reached
   // last, which under Dijkstra order is one of maximal h^max.
   void compute_hmax() {
-    const int32_t ops = relaxed_.num_ops;
-    std::copy(relaxed_.cost.begin(), relaxed_.cost.end(), cost_.begin());
-    std::fill(op_value_.begin(), op_value_.end(), kInfinity);
-    std::fill(supporter_.begin(), supporter_.end(), -1);
-    std::fill(first_supported_.begin(), first_supported_.end(), -1);
+    const int32_t ops = static_cast<int32_t>(ops_.size());
     for (int32_t o = 0; o < ops; ++o) {
-      unsatisfied_[o] = relaxed_.pre_begin[o + 1] - relaxed_.pre_begin[o];
+      Op& op = ops_[o];
+      op.cost = base_cost_[o];
+      op.value = kInfinity;
+      op.supporter = -1;
     }
+    std::copy(num_pre_.begin(), num_pre_.end(), unsatisfied_.begin());
+    std::fill(first_supported_.begin(), first_supported_.end(), -1);
     std::fill(hmax_.begin(), hmax_.end(), kInfinity);
     queue_.clear();
     for (int32_t p : state_props_) {
@@ -121,13 +173,15 @@ class LmCutHeuristic final : public Heuristic {
       queue_.push(0, p);
     }
     while (!queue_.empty()) {
-      auto [value, prop] = queue_.pop();
+      auto [key, prop] = queue_.pop();
+      const Value value = static_cast<Value>(key);
       if (value > hmax_[prop]) continue;
-      for (int32_t i = relaxed_.pre_of_begin[prop]; i < relaxed_.pre_of_begin[prop + 1]; ++i) {
-        int32_t op = relaxed_.pre_of[i];
-        if (--unsatisfied_[op] == 0) {
-          link_supporter(op, prop);
-          op_value_[op] = value + cost_[op];
+      for (int32_t i = pre_of_begin_[prop]; i < pre_of_begin_[prop + 1]; ++i) {
+        const int32_t o = pre_of_[i];
+        if (--unsatisfied_[o] == 0) {
+          link_supporter(o, prop);
+          Op& op = ops_[o];
+          op.value = value + op.cost;
           relax_effects(op);
         }
       }
@@ -139,15 +193,15 @@ class LmCutHeuristic final : public Heuristic {
   void mark_goal_zone() {
     std::fill(zone_.begin(), zone_.end(), kUnmarked);
     stack_.clear();
-    zone_[relaxed_.goal_prop] = kGoalZone;
-    stack_.push_back(relaxed_.goal_prop);
+    zone_[goal_prop_] = kGoalZone;
+    stack_.push_back(goal_prop_);
     while (!stack_.empty()) {
-      int32_t prop = stack_.back();
+      const int32_t prop = stack_.back();
       stack_.pop_back();
-      for (int32_t i = relaxed_.ach_begin[prop]; i < relaxed_.ach_begin[prop + 1]; ++i) {
-        int32_t op = relaxed_.ach[i];
-        int32_t support = supporter_[op];
-        if (cost_[op] == 0 && support >= 0 && zone_[support] != kGoalZone) {
+      for (int32_t i = ach_begin_[prop]; i < ach_begin_[prop + 1]; ++i) {
+        const Op& op = ops_[ach_[i]];
+        const int32_t support = op.supporter;
+        if (op.cost == 0 && support >= 0 && zone_[support] != kGoalZone) {
           zone_[support] = kGoalZone;
           stack_.push_back(support);
         }
@@ -166,29 +220,29 @@ class LmCutHeuristic final : public Heuristic {
       stack_.push_back(p);
     }
     while (!stack_.empty()) {
-      int32_t prop = stack_.back();
+      const int32_t prop = stack_.back();
       stack_.pop_back();
-      for (int32_t op = first_supported_[prop]; op >= 0; op = next_supported_[op]) {
-        const int32_t eff_begin = relaxed_.eff_begin[op];
-        const int32_t eff_end = relaxed_.eff_begin[op + 1];
+      for (int32_t o = first_supported_[prop]; o >= 0;) {
+        const Op& op = ops_[o];
         bool crosses = false;
-        for (int32_t k = eff_begin; k < eff_end; ++k) {
-          if (zone_[relaxed_.eff[k]] == kGoalZone) {
+        for (int32_t k = op.eff_begin; k < op.eff_end; ++k) {
+          if (zone_[lists_[k]] == kGoalZone) {
             crosses = true;
             break;
           }
         }
         if (crosses) {
-          cut_.push_back(op);
-          continue;
-        }
-        for (int32_t k = eff_begin; k < eff_end; ++k) {
-          int32_t effect = relaxed_.eff[k];
-          if (zone_[effect] == kUnmarked) {
-            zone_[effect] = kBeforeGoalZone;
-            stack_.push_back(effect);
+          cut_.push_back(o);
+        } else {
+          for (int32_t k = op.eff_begin; k < op.eff_end; ++k) {
+            const int32_t effect = lists_[k];
+            if (zone_[effect] == kUnmarked) {
+              zone_[effect] = kBeforeGoalZone;
+              stack_.push_back(effect);
+            }
           }
         }
+        o = op.next;
       }
     }
   }
@@ -198,61 +252,90 @@ class LmCutHeuristic final : public Heuristic {
   // precondition of maximal h^max as its new supporter.
   void repair_hmax() {
     queue_.clear();
-    for (int32_t op : cut_) {
-      op_value_[op] = hmax_[supporter_[op]] + cost_[op];
+    for (int32_t o : cut_) {
+      Op& op = ops_[o];
+      op.value = hmax_[op.supporter] + op.cost;
       relax_effects(op);
     }
     while (!queue_.empty()) {
-      auto [value, prop] = queue_.pop();
+      auto [key, prop] = queue_.pop();
+      const Value value = static_cast<Value>(key);
       if (value > hmax_[prop]) continue;
-      for (int32_t op = first_supported_[prop], next = 0; op >= 0; op = next) {
-        next = next_supported_[op];
+      for (int32_t o = first_supported_[prop], next = 0; o >= 0; o = next) {
+        Op& op = ops_[o];
+        next = op.next;
         int32_t best = prop;
-        int64_t best_value = value;
-        for (int32_t k = relaxed_.pre_begin[op]; k < relaxed_.pre_begin[op + 1]; ++k) {
-          int32_t pre = relaxed_.pre[k];
+        Value best_value = value;
+        for (int32_t k = op.pre_begin; k < op.eff_begin; ++k) {
+          const int32_t pre = lists_[k];
           if (hmax_[pre] > best_value) {
             best_value = hmax_[pre];
             best = pre;
           }
         }
         if (best != prop) {
-          unlink_supporter(op);
-          link_supporter(op, best);
+          unlink_supporter(o);
+          link_supporter(o, best);
         }
-        int64_t new_value = best_value + cost_[op];
-        if (new_value < op_value_[op]) {
-          op_value_[op] = new_value;
+        const Value new_value = best_value + op.cost;
+        if (new_value < op.value) {
+          op.value = new_value;
           relax_effects(op);
         }
       }
     }
   }
 
-  const GroundTask& task_;
-  RelaxedTask relaxed_;
-  std::vector<int64_t> cost_;      // per operator, reduced by the cuts found so far
-  std::vector<int64_t> op_value_;  // h^max of the supporter plus the current cost
+  int32_t num_props_ = 0;
+  int32_t true_prop_ = -1;
+  int32_t goal_prop_ = -1;
+  std::vector<int32_t> fact_offset_;
+  std::vector<Op> ops_;
+  std::vector<int32_t> lists_;  // per operator: its preconditions, then its effects
+  std::vector<Value> base_cost_;
+  std::vector<int32_t> num_pre_;
+  std::vector<int32_t> pre_of_begin_, pre_of_;  // per proposition: the operators requiring it
+  std::vector<int32_t> ach_begin_, ach_;        // per proposition: the operators adding it
   std::vector<int32_t> unsatisfied_;
-  std::vector<int32_t> supporter_;  // -1 while the operator is unreached
-  // The operators each proposition supports, as intrusive doubly linked lists: the cut search
-  // and the h^max repair follow justification-graph edges, and walking these lists visits each
-  // edge once instead of every operator the proposition is a precondition of.
+  // The operators each proposition supports, as intrusive doubly linked lists (Op::next and
+  // Op::prev): the cut search and the h^max repair follow justification-graph edges, and
+  // walking these lists visits each edge once instead of every operator the proposition is a
+  // precondition of.
   std::vector<int32_t> first_supported_;  // per proposition, -1 for none
-  std::vector<int32_t> next_supported_;   // per operator
-  std::vector<int32_t> prev_supported_;   // per operator, -1 at a list's head
-  std::vector<int64_t> hmax_;
+  std::vector<Value> hmax_;
   std::vector<uint8_t> zone_;
   std::vector<int32_t> state_props_;
   std::vector<int32_t> cut_;
   std::vector<int32_t> stack_;
   HmaxQueue queue_;
+  std::unique_ptr<Projection> first_;  // null: plain LM-cut
+  std::vector<int64_t> first_distance_;
 };
+
+std::unique_ptr<Heuristic> make(const GroundTask& task, CostType cost_type, int64_t pdb_states) {
+  // h^max and every cut cost are at most the sum of all operator costs.
+  int64_t total = 0;
+  bool fits = true;
+  for (const GroundOperator& op : task.operators) {
+    total += operator_cost(op, cost_type);
+    if (total > std::numeric_limits<int32_t>::max() / 8) {
+      fits = false;
+      break;
+    }
+  }
+  if (fits) return std::make_unique<LmCutHeuristic<int32_t>>(task, cost_type, pdb_states);
+  return std::make_unique<LmCutHeuristic<int64_t>>(task, cost_type, pdb_states);
+}
 
 }  // namespace
 
 std::unique_ptr<Heuristic> make_lmcut(const GroundTask& task, CostType cost_type) {
-  return std::make_unique<LmCutHeuristic>(task, cost_type);
+  return make(task, cost_type, 0);
+}
+
+std::unique_ptr<Heuristic> make_lmcut_pdb(const GroundTask& task, CostType cost_type,
+                                          int64_t max_states) {
+  return make(task, cost_type, std::max<int64_t>(max_states, 1));
 }
 
 }  // namespace flax::search

@@ -69,6 +69,12 @@ const std::vector<std::pair<std::string, Engine>>& engines() {
       {"gbfs-ff", gbfs_ff},
       {"astar-lmcut",
        [](const GroundTask& t, const Limits& l) { return astar_with(search::make_lmcut, t, l); }},
+      {"astar-lmcut-pdb",
+       [](const GroundTask& t, const Limits& l) {
+         return astar_with([](const GroundTask& task, search::CostType c) {
+           return search::make_lmcut_pdb(task, c);
+         }, t, l);
+       }},
       {"astar-blind",
        [](const GroundTask& t, const Limits& l) { return astar_with(search::make_blind, t, l); }},
       {"astar-hmax",

@@ -125,5 +125,39 @@ TEST(LmCut, AdmissibleOnRandomTasks) {
   EXPECT_GT(dead_ends, 0);
 }
 
+// The projection plus LM-cut on the costs it leaves (a cost partitioning) stays admissible, is 0
+// on goal states, proves only true dead ends, and with patterns of every size budget.
+TEST(LmCutPdb, AdmissibleOnRandomTasks) {
+  std::mt19937 rng(77);
+  int checked = 0, at_least_lmcut = 0, dead_ends = 0;
+  for (int round = 0; round < 120; ++round) {
+    const bool unit = round % 2 == 0;
+    GroundTask task = random_task(rng, 3 + round % 3, 6 + round % 9, unit);
+    auto lmcut = make_lmcut(task);
+    for (int64_t budget : {1, 4, 1000}) {
+      auto h = make_lmcut_pdb(task, CostType::kNormal, budget);
+      for (const State& s : reachable_states(task)) {
+        const int64_t value = h->evaluate(s, 0, nullptr);
+        const int64_t star = optimal_cost(task, s);
+        ++checked;
+        if (value == kDeadEnd) {
+          EXPECT_EQ(star, kUnreachable) << "round " << round << ": dead end on a solvable state";
+          ++dead_ends;
+          continue;
+        }
+        ASSERT_GE(value, 0);
+        if (star == kUnreachable) continue;
+        EXPECT_LE(value, star) << "round " << round << " budget " << budget << ": inadmissible";
+        if (value >= lmcut->evaluate(s, 0, nullptr)) ++at_least_lmcut;
+        if (is_goal(task, s)) {
+          EXPECT_EQ(value, 0);
+        }
+      }
+    }
+  }
+  EXPECT_GT(dead_ends, 0);
+  EXPECT_GT(at_least_lmcut, checked / 2) << at_least_lmcut << " of " << checked;
+}
+
 }  // namespace
 }  // namespace flax::search
