@@ -128,7 +128,8 @@ Projection::Projection(const GroundTask& task, std::vector<int32_t> pattern)
   std::vector<int32_t> fixed(k);
   auto transitions = [&](const std::function<void(int64_t, int64_t, int32_t)>& visit) {
     for (size_t a = 0; a < keys.size(); ++a) {
-      const auto& [pre, eff] = keys[a];
+      const Facts& pre = keys[a].first;
+      const Facts& eff = keys[a].second;
       std::fill(fixed.begin(), fixed.end(), -1);
       for (const auto& [pos, value] : pre) fixed[pos] = value;
       for_each_state(fixed, domain, multiplier_, [&](int64_t source) {
