@@ -331,8 +331,8 @@ def plan(domain: Union[Source, Task], problem: Optional[Source] = None,
     time_limit   seconds for the whole call (a number or "30s", "5m", "1h"); None: no limit
     seed         which shipped model: 0 is data/models/DOMAIN.json, S > 0 DOMAIN_seedS.json
                  (the search itself is deterministic)
-    engine       "bfws" (default), "lama-first", "gbfs-ff", "astar-lmcut", "astar-blind",
-                 "astar-hmax" (engines() lists them)
+    engine       "bfws" (default), "lama-first", "gbfs-ff", "astar-lmcut", "astar-lmcut-pdb",
+                 "astar-blind", "astar-hmax" (engines() lists them)
     memory_limit resident memory of this process in MB (a number or "512M", "4G"); the search
                  stops with status MEMORY_LIMIT beyond it. None: no limit
     model        an importance model file (default: the shipped one, see seed)
