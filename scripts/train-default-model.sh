@@ -10,7 +10,7 @@
 # generated (default): `flax mazenamo generate` with a fixed seed, keeping the first 200 easy
 #            10x10 mazes (build/default-model-data/easy), so the project regenerates its own data.
 # reference: ../shared/reference/mazenamo/10x10_train (200 tasks).
-# Labels: astar-lmcut-pdb, 120 s per task, cached in build/label-cache. 301 epochs per seed.
+# Labels: astar-lmcut (the engine of the shipped models), 120 s per task, cached in build/label-cache. 301 epochs per seed.
 # Training is deterministic: the same labels give the same model file, byte for byte. (A label
 # that timed out on a slower or busier machine may succeed on another and change the set.)
 set -euo pipefail

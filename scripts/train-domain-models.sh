@@ -7,7 +7,7 @@
 #   SEEDS="0" scripts/train-domain-models.sh                          # only the default models
 #
 # Problems: the reference training sets, ../shared/reference/DOMAIN/train (200 tasks each).
-# Labels: astar-lmcut-pdb (the optimal planner) with TIME_CAP seconds per task, cached in
+# Labels: astar-lmcut (the optimal planner of the shipped models) with TIME_CAP seconds per task, cached in
 # build/label-cache (keyed by the domain and problem texts, so a rerun with a longer cap labels
 # only the tasks that timed out before). A task that is not labelled within the cap is left out
 # of the training set; `flax train` names each one on stderr and counts them in the model's

@@ -27,7 +27,8 @@ namespace flax::training {
 // some action of an optimal plan, or appears in the goal (PLOI's definition).
 //
 // Contract:
-// - A task is labelled by grounding and searching it with `engine` (astar-lmcut-pdb by default: optimal) under
+// - A task is labelled by grounding and searching it with `engine` (an optimal engine:
+//   astar-lmcut by default, the engine of the shipped models; astar-lmcut-pdb is faster on MazeNamo) under
 //   `time_cap_seconds`; tasks that run out of time (or memory) are skipped and counted, as are
 //   tasks proven unsolvable. The learn room never sees search: this module is the bridge.
 // - With a cache directory, each result (including a time-out, with the cap it had) is stored as
@@ -38,7 +39,7 @@ namespace flax::training {
 //   output does not depend on scheduling.
 
 struct LabelOptions {
-  std::string engine = "astar-lmcut-pdb";
+  std::string engine = "astar-lmcut";
   double time_cap_seconds = 120.0;
   int threads = 2;
   std::string cache_dir;  // empty: no cache

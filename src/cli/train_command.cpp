@@ -6,7 +6,7 @@
 //   flax train --evaluate --domain D --problems DIR... [--model MODEL] [--limit 30]
 //              [--time-cap 10]
 //
-// Labels come from astar-lmcut-pdb under the per-task time cap, on --threads threads; tasks that time
+// Labels come from --label-engine (astar-lmcut by default) under the per-task time cap, on --threads threads; tasks that time
 // out (or are unsolvable) are skipped and counted. Labels are cached per problem (keyed by a
 // hash of the domain and problem texts) in --label-cache, by default $XDG_CACHE_HOME/flax/labels
 // (~/.cache/flax/labels). Progress (labels, then one line per epoch with the train and
@@ -49,6 +49,7 @@ struct TrainCliOptions {
   int batch_size = 16;
   double learning_rate = 1e-3;
   double time_cap = -1;  // < 0: 120 s for training, 10 s for evaluation
+  std::string label_engine = "astar-lmcut";
   std::string label_cache;
   bool no_label_cache = false;
   int threads = 2;
@@ -72,6 +73,7 @@ std::string default_label_cache() {
 LabelOptions label_options(const TrainCliOptions& options, double default_cap) {
   LabelOptions labels;
   labels.time_cap_seconds = options.time_cap >= 0 ? options.time_cap : default_cap;
+  labels.engine = options.label_engine;
   labels.threads = options.threads;
   if (!options.no_label_cache)
     labels.cache_dir = options.label_cache.empty() ? default_label_cache() : options.label_cache;
@@ -260,9 +262,13 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--batch-size", options->batch_size, "graphs per batch (default 16)");
   app.add_option("--learning-rate", options->learning_rate, "Adam's learning rate (default 1e-3)");
   app.add_option("--time-cap", options->time_cap,
-                 "time per task for the astar-lmcut-pdb labels: 120, 2m, 0.5 ... (default 120s; 10s "
+                 "time per task for the optimal labels: 120, 2m, 0.5 ... (default 120s; 10s "
                  "with --evaluate)")
       ->transform(Duration());
+  app.add_option("--label-engine", options->label_engine,
+                 "optimal engine of the labels: astar-lmcut (default, the shipped models'), "
+                 "astar-lmcut-pdb (faster on MazeNamo; docs/search.md), astar-hmax, astar-blind")
+      ->check(CLI::IsMember({"astar-lmcut", "astar-lmcut-pdb", "astar-hmax", "astar-blind"}));
   app.add_option("--label-cache", options->label_cache,
                  "label cache directory (default $XDG_CACHE_HOME/flax/labels)");
   app.add_flag("--no-label-cache", options->no_label_cache, "neither read nor write label caches");
