@@ -17,7 +17,9 @@
 // - All step boundaries are measured from the start of the call, as in the reference.
 // - With `fallback` (the default) a method that would give up while budget remains (the final task
 //   proves unsolvable, its plan is invalid on the full task, no rough plan exists) plans on the
-//   full task with what is left; `fallback = false` is the paper-faithful behaviour.
+//   full task with what is left; `fallback = false` is the paper-faithful behaviour. With
+//   fallback, a last step on a pruned set ends at `final_fraction` of B (0.75), so that the full
+//   task always keeps a reserve.
 // - Deterministic: the same task, model, rules and options give the same plan.
 #pragma once
 
@@ -62,6 +64,12 @@ struct MethodOptions {
   // Step boundaries as fractions of B (the reference's B/6 and B/2).
   double step1_fraction = 1.0 / 6.0;
   double step2_fraction = 0.5;
+  // With `fallback`, the last step on a pruned set (step 3, ploi+relax's enhanced set,
+  // ploi+comp's complement) ends at this fraction of B and the full task gets the rest: a pruned
+  // set that is unsolvable but too big to prove so would otherwise take the whole rest of the
+  // budget and leave the fallback nothing (docs/methods.md, "The fallback's reserve"). 1: no
+  // reserve. Without fallback the last step always runs to B.
+  double final_fraction = 0.75;
   // Required by every method but pure: the GNN, or any other scorer (one score in [0, 1] per
   // object of the task, in object-id order). `scorer` wins when both are set.
   const ImportanceModel* model = nullptr;

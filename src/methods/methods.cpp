@@ -344,8 +344,16 @@ class MethodRun {
       added.insert(added.end(), pending_added_.begin(), pending_added_.end());
       pending_added_.clear();
     }
-    if (attempt(step, objects, budget_, std::move(added), std::nullopt) || done_) return;
-    if (!options_.fallback || budget_.expired() || is_budget_status(last_status_)) return;
+    // With fallback, a pruned last step leaves the full task a reserve (final_fraction).
+    const bool pruned = static_cast<int>(objects.size()) < task_.num_objects();
+    const bool reserve = options_.fallback && pruned && options_.final_fraction < 1.0;
+    const Deadline deadline = reserve ? boundary(options_.final_fraction) : budget_;
+    if (attempt(step, objects, deadline, std::move(added), std::nullopt) || done_) return;
+    if (!options_.fallback || !pruned || budget_.expired()) return;
+    // The pruned step's own time limit (its reserve boundary) hands over to the full task; a
+    // memory limit, or the budget itself, ends the call.
+    if (last_status_ == SearchStatus::kMemoryLimit) return;
+    if (is_budget_status(last_status_) && !reserve) return;
     attempt_full(StepKind::kFallback);
   }
 
