@@ -17,6 +17,8 @@ RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType cost_typ
   fact_cost_.assign(num_facts, kUnreached);
   supporter_.assign(num_facts, -1);
   op_state_.resize(num_ops);
+  op_reset_add_.reserve(num_ops);
+  op_reset_max_.reserve(num_ops);
   for (int op = 0; op < num_ops; ++op) {
     const int32_t num_pre = relaxed_.pre_begin[op + 1] - relaxed_.pre_begin[op];
     if (num_pre == 0) no_pre_ops_.push_back(op);

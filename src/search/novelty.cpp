@@ -1,6 +1,7 @@
 #include "search/novelty.hpp"
 
 #include <algorithm>
+#include <new>
 #include <utility>
 
 namespace flax::search {
@@ -17,10 +18,12 @@ NoveltyTables::Partition& NoveltyTables::partition(int32_t id) {
   if (id >= static_cast<int32_t>(partitions_.size())) partitions_.resize(id + 1);
   Partition& p = partitions_[id];
   if (p.facts.empty()) p.facts.assign((static_cast<size_t>(num_facts_) + 63) / 64, 0);
-  if (max_width_ >= 2 && p.pairs.empty() && !p.pairs_refused) {
+  if (max_width_ >= 2 && !p.pairs && !p.pairs_refused && pair_words_ > 0) {
     const int64_t bytes = static_cast<int64_t>(pair_words_ * sizeof(uint64_t));
     if (pair_bytes_used_ + bytes <= pair_budget_bytes_) {
-      p.pairs.assign(pair_words_, 0);
+      // calloc: zeroed lazily by the kernel for large blocks (see the header).
+      p.pairs.reset(static_cast<uint64_t*>(std::calloc(pair_words_, sizeof(uint64_t))));
+      if (!p.pairs) throw std::bad_alloc();
       pair_bytes_used_ += bytes;
     } else {
       p.pairs_refused = true;
@@ -35,20 +38,20 @@ int NoveltyTables::evaluate(int32_t id, std::span<const int32_t> facts,
   bool novel1 = false;
   bool novel2 = false;
   if (new_facts) {
-    for (int32_t f : *new_facts) novel1 |= test_and_set(p.facts, static_cast<uint64_t>(f));
-    if (!p.pairs.empty()) {
+    for (int32_t f : *new_facts) novel1 |= test_and_set(p.facts.data(), static_cast<uint64_t>(f));
+    if (p.pairs) {
       for (int32_t f : *new_facts) {
         for (int32_t g : facts) {
-          if (g != f) novel2 |= test_and_set(p.pairs, pair_index(f, g));
+          if (g != f) novel2 |= test_and_set(p.pairs.get(), pair_index(f, g));
         }
       }
     }
   } else {
-    for (int32_t f : facts) novel1 |= test_and_set(p.facts, static_cast<uint64_t>(f));
-    if (!p.pairs.empty()) {
+    for (int32_t f : facts) novel1 |= test_and_set(p.facts.data(), static_cast<uint64_t>(f));
+    if (p.pairs) {
       for (size_t i = 0; i < facts.size(); ++i) {
         for (size_t j = 0; j < i; ++j)
-          novel2 |= test_and_set(p.pairs, pair_index(facts[i], facts[j]));
+          novel2 |= test_and_set(p.pairs.get(), pair_index(facts[i], facts[j]));
       }
     }
   }
@@ -58,7 +61,8 @@ int NoveltyTables::evaluate(int32_t id, std::span<const int32_t> facts,
 int64_t NoveltyTables::memory_bytes() const {
   int64_t total = 0;
   for (const Partition& p : partitions_) {
-    total += static_cast<int64_t>((p.facts.capacity() + p.pairs.capacity()) * sizeof(uint64_t));
+    total += static_cast<int64_t>(p.facts.capacity() * sizeof(uint64_t));
+    if (p.pairs) total += static_cast<int64_t>(pair_words_ * sizeof(uint64_t));
   }
   return total;
 }

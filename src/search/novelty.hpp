@@ -11,12 +11,16 @@
 //   recorded in this partition before (the parent's partition was the same): only tuples with a
 //   new fact are looked at, O(|new| * |facts|) instead of O(|facts|^2).
 // - Pairs are kept as one dense triangular bit table per partition, allocated when the partition
-//   first stores a pair. Once the pair tables would pass `pair_budget_bytes`, new partitions
+//   first stores a pair. The table comes from calloc, so a large one is fresh zero pages that
+//   the kernel maps only where a bit is touched: a 15x15 task's table is 2.5 MB per partition,
+//   and clearing it by hand (vector::assign) was about 40% of a short search's time. Once the pair tables would pass `pair_budget_bytes`, new partitions
 //   measure width 1 only (their states get 1 or 3): memory stays bounded and results stay
 //   deterministic (the cut depends only on the order of evaluations).
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -33,14 +37,18 @@ class NoveltyTables {
   int64_t memory_bytes() const;
 
  private:
+  struct FreeDeleter {
+    void operator()(uint64_t* p) const { std::free(p); }
+  };
   struct Partition {
     std::vector<uint64_t> facts;  // bit per fact
-    std::vector<uint64_t> pairs;  // bit per unordered pair {a, b}, a != b; empty: width 1 only
+    // Bit per unordered pair {a, b}, a != b (pair_words_ words); null: width 1 only.
+    std::unique_ptr<uint64_t[], FreeDeleter> pairs;
     bool pairs_refused = false;
   };
   Partition& partition(int32_t id);
   // Sets the bit; returns whether it was clear.
-  static bool test_and_set(std::vector<uint64_t>& bits, uint64_t index) {
+  static bool test_and_set(uint64_t* bits, uint64_t index) {
     uint64_t& word = bits[index >> 6];
     const uint64_t mask = uint64_t{1} << (index & 63);
     const bool was_clear = (word & mask) == 0;

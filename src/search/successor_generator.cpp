@@ -1,23 +1,66 @@
 #include "search/successor_generator.hpp"
 
 #include <algorithm>
+#include <compare>
 #include <limits>
 
 namespace flax::search {
 
 SuccessorGenerator::SuccessorGenerator(const GroundTask& task) : task_(task) {
-  // Operators sorted by their precondition lists (each sorted by variable): every node of the
-  // tree is then a contiguous range of this order, built without copying operator lists.
-  order_.resize(task.operators.size());
-  for (int32_t op = 0; op < task.num_operators(); ++op) order_[op] = op;
-  std::stable_sort(order_.begin(), order_.end(), [&](int32_t a, int32_t b) {
-    const auto& x = task.operators[a].preconditions;
-    const auto& y = task.operators[b].preconditions;
-    return std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end());
+  // Operators sorted by their precondition lists (each sorted by variable), ties by id (the
+  // order of a stable sort): every node of the tree is then a contiguous range of this order.
+  // The sort compares 64-bit keys holding the first two preconditions ((var + 1) << 16 | value
+  // each, 0 where the list is shorter, so a shorter list sorts first) and reads the lists only
+  // where two keys are equal: on 321k operators (15x15) comparing the lists themselves was the
+  // largest part of the search's set-up.
+  const int32_t n = task.num_operators();
+  bool packable = true;
+  for (const GroundVariable& v : task.variables) packable = packable && v.domain_size() <= 0xFFFF;
+  packable = packable && task.variables.size() < 0xFFFF;
+  struct Key {
+    uint64_t prefix;
+    int32_t op;
+  };
+  std::vector<Key> keys(n);
+  for (int32_t op = 0; op < n; ++op) {
+    const auto& pre = task.operators[op].preconditions;
+    uint64_t prefix = 0;
+    for (size_t k = 0; k < 2; ++k) {
+      prefix <<= 32;
+      if (packable && k < pre.size()) {
+        prefix |= (static_cast<uint64_t>(pre[k].var) + 1) << 16 | static_cast<uint64_t>(pre[k].value);
+      }
+    }
+    keys[op] = {prefix, op};
+  }
+  std::sort(keys.begin(), keys.end(), [&](const Key& a, const Key& b) {
+    if (a.prefix != b.prefix) return a.prefix < b.prefix;
+    const auto& x = task.operators[a.op].preconditions;
+    const auto& y = task.operators[b.op].preconditions;
+    const size_t skip = packable ? std::min<size_t>({2, x.size(), y.size()}) : 0;
+    const auto c = std::lexicographical_compare_three_way(x.begin() + skip, x.end(),
+                                                          y.begin() + skip, y.end());
+    if (c != 0) return c < 0;
+    return a.op < b.op;
   });
-  build(0, static_cast<int32_t>(order_.size()), 0);
-  order_.clear();
-  order_.shrink_to_fit();
+  size_t total = 0;
+  for (const GroundOperator& op : task.operators) total += op.preconditions.size();
+  sorted_pre_.reserve(total);
+  ops_.reserve(static_cast<size_t>(n));
+  order_.resize(n);
+  sorted_begin_.resize(static_cast<size_t>(n) + 1);
+  for (int32_t i = 0; i < n; ++i) {
+    order_[i] = keys[i].op;
+    sorted_begin_[i] = static_cast<int32_t>(sorted_pre_.size());
+    const auto& pre = task.operators[keys[i].op].preconditions;
+    sorted_pre_.insert(sorted_pre_.end(), pre.begin(), pre.end());
+  }
+  sorted_begin_[n] = static_cast<int32_t>(sorted_pre_.size());
+  keys = {};
+  build(0, n, 0);
+  order_ = {};
+  sorted_begin_ = {};
+  sorted_pre_ = {};
 }
 
 // The operators in order_[begin, end) share their first `depth` preconditions, all tested on the
@@ -31,8 +74,8 @@ int32_t SuccessorGenerator::build(int32_t begin, int32_t end, int32_t depth) {
   nodes_.emplace_back();
   Node node;
   node.ops_begin = static_cast<int32_t>(ops_.size());
-  auto pre = [&](int32_t i) -> const std::vector<FactPair>& {
-    return task_.operators[order_[i]].preconditions;
+  auto pre = [&](int32_t i) -> std::span<const FactPair> {
+    return {sorted_pre_.data() + sorted_begin_[i], sorted_pre_.data() + sorted_begin_[i + 1]};
   };
   int32_t i = begin;
   for (; i < end && static_cast<int32_t>(pre(i).size()) == depth; ++i) ops_.push_back(order_[i]);

@@ -43,7 +43,12 @@ class SuccessorGenerator {
   std::vector<int32_t> ops_;
   std::vector<int32_t> children_;
   std::vector<int32_t> child_values_;  // parallel to children_; used by sparse nodes only
-  std::vector<int32_t> order_;  // operators by precondition list, while building
+  // While building: the operators by precondition list, and those lists copied in that order
+  // into one array (list i is sorted_pre_[sorted_begin_[i], sorted_begin_[i + 1])), so that the
+  // recursion reads contiguous memory instead of one heap block per operator.
+  std::vector<int32_t> order_;
+  std::vector<int32_t> sorted_begin_;
+  std::vector<FactPair> sorted_pre_;
 };
 
 }  // namespace flax::search

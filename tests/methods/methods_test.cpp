@@ -9,6 +9,7 @@
 #include <string>
 
 #include "flax/errors.hpp"
+#include "flax/learn.hpp"
 #include "flax/mazenamo.hpp"
 #include "flax/methods.hpp"
 #include "flax/pddl.hpp"
@@ -278,6 +279,36 @@ TEST(Methods, PaperFaithfulStepBoundaries) {
     }
   }
   EXPECT_LT(result.seconds, 1.2 + 1.0);
+}
+
+TEST(Methods, PrunedLastStepLeavesTheFullTaskAReserve) {
+  // 10x10 expert task 0 with the shipped model: step 1's last PLOI attempt and step 3's pruned
+  // set (about 60 objects) are undecided for as long as they are given (docs/methods.md, "The
+  // fallback's reserve"), while the full task is easy. Step 3 must end by 3B/4 and the fallback
+  // must plan with the rest.
+  LiftedTask task = expert_task_0();
+  const ImportanceModel model = ImportanceModel::load(
+      std::string(FLAX_SOURCE_DIR) + "/data/models/mazenamo.json", "mazenamo");
+  MethodOptions options = options_for(Method::kFlax);
+  options.model = &model;
+  options.time_limit = 6.0;
+  ASSERT_DOUBLE_EQ(options.final_fraction, 0.75);
+  MethodResult result = run_method(task, options);
+  ASSERT_EQ(result.status, SearchStatus::kSolved);
+  ASSERT_TRUE(result.plan.has_value());
+  EXPECT_TRUE(validate(task, *result.plan).valid);
+  for (size_t i = 0; i < result.steps.size(); ++i) {
+    const StepReport& step = result.steps[i];
+    if (step.step != StepKind::kComplement) continue;
+    EXPECT_LT(step.objects, task.num_objects());
+    // Deadline polls are every few hundred expansions: generous against a loaded machine.
+    EXPECT_LT(step.started_at + step.seconds, 0.75 * 6.0 + 0.3);
+    if (step.status == SearchStatus::kTimeLimit) {
+      ASSERT_EQ(i + 2, result.steps.size()) << "the fallback follows a step 3 out of time";
+      EXPECT_EQ(result.steps.back().step, StepKind::kFallback);
+      EXPECT_EQ(result.steps.back().objects, task.num_objects());
+    }
+  }
 }
 
 TEST(Methods, Deterministic) {
