@@ -13,9 +13,10 @@
 // - Pairs are kept as one dense triangular bit table per partition, allocated when the partition
 //   first stores a pair. The table comes from calloc, so a large one is fresh zero pages that
 //   the kernel maps only where a bit is touched: a 15x15 task's table is 2.5 MB per partition,
-//   and clearing it by hand (vector::assign) was about 40% of a short search's time. Once the pair tables would pass `pair_budget_bytes`, new partitions
-//   measure width 1 only (their states get 1 or 3): memory stays bounded and results stay
-//   deterministic (the cut depends only on the order of evaluations).
+//   and clearing it by hand (vector::assign) was about 40% of a short search's time. Once the
+//   pair tables would pass `pair_budget_bytes`, new partitions measure width 1 only (their
+//   states get 1 or 3): memory stays bounded and results stay deterministic (the cut depends
+//   only on the order of evaluations).
 #pragma once
 
 #include <cstdint>

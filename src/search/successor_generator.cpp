@@ -28,7 +28,8 @@ SuccessorGenerator::SuccessorGenerator(const GroundTask& task) : task_(task) {
     for (size_t k = 0; k < 2; ++k) {
       prefix <<= 32;
       if (packable && k < pre.size()) {
-        prefix |= (static_cast<uint64_t>(pre[k].var) + 1) << 16 | static_cast<uint64_t>(pre[k].value);
+        prefix |= (static_cast<uint64_t>(pre[k].var) + 1) << 16 |
+                  static_cast<uint64_t>(pre[k].value);
       }
     }
     keys[op] = {prefix, op};

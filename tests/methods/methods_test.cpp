@@ -284,15 +284,18 @@ TEST(Methods, PaperFaithfulStepBoundaries) {
 TEST(Methods, PrunedLastStepLeavesTheFullTaskAReserve) {
   // 10x10 expert task 0 with the shipped model: step 1's last PLOI attempt and step 3's pruned
   // set (about 60 objects) are undecided for as long as they are given (docs/methods.md, "The
-  // fallback's reserve"), while the full task is easy. Step 3 must end by 3B/4 and the fallback
-  // must plan with the rest.
+  // fallback's reserve"), while the full task is easy. Step 3 must end by final_fraction x B
+  // and the fallback must plan with the rest. The reserve is set to half the budget (4 s, the
+  // default leaves 2 s here) so that a heavily loaded test machine still has time for the
+  // fallback (pure bfws needs about 0.15 s idle).
+  EXPECT_DOUBLE_EQ(MethodOptions{}.final_fraction, 0.75);
   LiftedTask task = expert_task_0();
   const ImportanceModel model = ImportanceModel::load(
       std::string(FLAX_SOURCE_DIR) + "/data/models/mazenamo.json", "mazenamo");
   MethodOptions options = options_for(Method::kFlax);
   options.model = &model;
-  options.time_limit = 6.0;
-  ASSERT_DOUBLE_EQ(options.final_fraction, 0.75);
+  options.time_limit = 8.0;
+  options.final_fraction = 0.5;
   MethodResult result = run_method(task, options);
   ASSERT_EQ(result.status, SearchStatus::kSolved);
   ASSERT_TRUE(result.plan.has_value());
@@ -302,7 +305,7 @@ TEST(Methods, PrunedLastStepLeavesTheFullTaskAReserve) {
     if (step.step != StepKind::kComplement) continue;
     EXPECT_LT(step.objects, task.num_objects());
     // Deadline polls are every few hundred expansions: generous against a loaded machine.
-    EXPECT_LT(step.started_at + step.seconds, 0.75 * 6.0 + 0.3);
+    EXPECT_LT(step.started_at + step.seconds, 0.5 * 8.0 + 0.3);
     if (step.status == SearchStatus::kTimeLimit) {
       ASSERT_EQ(i + 2, result.steps.size()) << "the fallback follows a step 3 out of time";
       EXPECT_EQ(result.steps.back().step, StepKind::kFallback);
