@@ -331,4 +331,28 @@ std::string render_svg(const Report& report, bool log_time = false);
 
 double median(std::vector<double> values);
 
+// Growth with the task's size (flax report --scaling). A suite whose name holds a size "NxM"
+// (the first one) has N*M cells; its rows go to the series "METHOD LABEL", LABEL being the rest
+// of the name ("30x30-full" -> "full"; none: the method alone). Suites without a size are left
+// out. Per series and size: runs, solved, the median wall and CPU time and the median and
+// maximum peak memory of all runs (failed ones at the time they ended); per series the
+// least-squares slope k of log(median) against log(cells) (y ~ cells^k), where two sizes or more
+// have positive values.
+struct ScalingPoint {
+  int64_t cells = 0;
+  int64_t runs = 0, solved = 0;
+  double budget_s = 0;
+  double median_time_s = 0, median_cpu_s = 0;
+  double median_peak_mb = 0, max_peak_mb = 0;
+};
+struct ScalingSeries {
+  std::string name;
+  std::vector<ScalingPoint> points;  // by cells, ascending
+  std::optional<double> cpu_exponent, memory_exponent;
+};
+std::vector<ScalingSeries> scaling_series(const std::vector<Row>& rows);
+std::string render_scaling_markdown(const std::vector<ScalingSeries>& series);
+// Two log-log panels: median CPU time and median peak memory against cells, one line a series.
+std::string render_scaling_svg(const std::vector<ScalingSeries>& series);
+
 }  // namespace flax::harness

@@ -12,7 +12,7 @@ namespace {
 
 struct ReportArgs {
   std::vector<std::string> files;
-  std::string format = "md", svg, out, time = "wall";
+  std::string format = "md", svg, out, time = "wall", scaling;
   bool svg_log = false;
 };
 
@@ -59,6 +59,15 @@ int run(const ReportArgs& args) {
     write_text(args.out, text);
   }
   if (!args.svg.empty()) write_text(args.svg, harness::render_svg(report, args.svg_log));
+  if (!args.scaling.empty()) {
+    const std::vector<harness::ScalingSeries> series = harness::scaling_series(rows);
+    if (series.empty()) {
+      throw FlaxError(ExitCode::kBadInput,
+                      "flax report --scaling: no suite name holds a size such as 30x30");
+    }
+    write_text(args.scaling + ".md", harness::render_scaling_markdown(series));
+    write_text(args.scaling + ".svg", harness::render_scaling_svg(series));
+  }
   if (!report.invalid_plans.empty()) {
     std::cerr << "flax report: WARNING: " << report.invalid_plans.size()
               << " invalid plan(s) in the results (counted as failures)\n";
@@ -78,6 +87,9 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--out", args->out, "Write the table here instead of stdout");
   app.add_option("--svg", args->svg, "Also write the success-rate-over-time chart (SVG)");
   app.add_flag("--svg-log", args->svg_log, "Log-scale time axis in the chart");
+  app.add_option("--scaling", args->scaling,
+                 "Also write PREFIX.md and PREFIX.svg: time and peak memory against the number "
+                 "of cells of suites named by size (30x30, 30x30-full: series 'METHOD full')");
   app.add_option("--time", args->time,
                  "Which time WPT uses: wall (measured by the harness, default) or planner "
                  "(the planner's own total_seconds)")

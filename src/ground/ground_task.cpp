@@ -58,17 +58,18 @@ void finish_stages(const LiftedTask& task, Exploration explored, const Deadline&
     return set_unsolvable(result, std::move(*failure));
   }
   const std::vector<int32_t> object_rank = grounding::rank_objects(task);
-  std::vector<int32_t> order = grounding::canonical_instance_order(explored, task, object_rank);
+  std::vector<int32_t> order = grounding::canonical_instance_order(explored, task, object_rank, deadline);
   check_deadline(deadline);
-  ResolvedEffects effects = grounding::resolve_effects(explored, task);
+  ResolvedEffects effects = grounding::resolve_effects(explored, task, deadline);
   const StaticAtoms statics = grounding::find_static_atoms(explored, effects.deletes);
   GoalAtoms goal;
   if (auto failure = grounding::simplify_goal(task, explored, statics, goal)) {
     return set_unsolvable(result, std::move(*failure));
   }
   Instances instances =
-      grounding::canonical_instances(explored, std::move(order), std::move(effects), statics);
-  const RelevantAtoms relevant = grounding::relevant_atoms(explored, statics, object_rank);
+      grounding::canonical_instances(explored, std::move(order), std::move(effects), statics,
+                                     deadline);
+  const RelevantAtoms relevant = grounding::relevant_atoms(explored, statics, object_rank, deadline);
   const size_t num_atoms = static_cast<size_t>(explored.atoms.size());
   const Rows adders = grounding::invert(instances.adds, num_atoms, instances.alive);
   const Rows deleters = grounding::invert(instances.deletes, num_atoms, instances.alive);
@@ -81,7 +82,7 @@ void finish_stages(const LiftedTask& task, Exploration explored, const Deadline&
     return set_unsolvable(result, std::move(*failure));
   }
   const std::vector<std::vector<int32_t>> variable_atoms =
-      grounding::choose_variables(num_atoms, instances, deleters, goal, relevant, mutexes);
+      grounding::choose_variables(num_atoms, instances, deleters, goal, relevant, mutexes, deadline);
   check_deadline(deadline);
   const EncodingInput input{task,     explored, instances,      relevant,
                             goal,     mutexes,  variable_atoms, statics.count};

@@ -23,7 +23,9 @@ std::vector<int32_t> rank_objects(const LiftedTask& task) {
 // sequentially. When the schema and the argument ranks fit in 64 bits the sort compares one
 // packed key.
 std::vector<int32_t> canonical_instance_order(const Exploration& explored, const LiftedTask& task,
-                                              const std::vector<int32_t>& object_rank) {
+                                              const std::vector<int32_t>& object_rank,
+                                              const Deadline& deadline) {
+  Poller poll(deadline);
   const Domain& domain = *task.domain;
   const int32_t n = explored.num_instances();
   auto args_of = [&](int32_t op) {
@@ -41,6 +43,7 @@ std::vector<int32_t> canonical_instance_order(const Exploration& explored, const
   if (action_bits + rank_bits * static_cast<int>(max_arity) <= 64) {
     std::vector<std::pair<uint64_t, int32_t>> keyed(n);
     for (int32_t op = 0; op < n; ++op) {
+      poll();
       uint64_t key = static_cast<uint64_t>(explored.action[op]);
       size_t k = 0;
       for (ObjectId o : args_of(op)) {
@@ -50,10 +53,14 @@ std::vector<int32_t> canonical_instance_order(const Exploration& explored, const
       key <<= rank_bits * (max_arity - k);
       keyed[op] = {key, op};
     }
-    std::sort(keyed.begin(), keyed.end());
+    std::sort(keyed.begin(), keyed.end(), [&](const auto& x, const auto& y) {
+      poll();
+      return x < y;
+    });
     for (int32_t i = 0; i < n; ++i) order[i] = keyed[i].second;
   } else {
     std::sort(order.begin(), order.end(), [&](int32_t x, int32_t y) {
+      poll();
       const ActionId ax = explored.action[x], ay = explored.action[y];
       if (ax != ay) return ax < ay;
       auto gx = args_of(x), gy = args_of(y);
@@ -66,7 +73,9 @@ std::vector<int32_t> canonical_instance_order(const Exploration& explored, const
   return order;
 }
 
-ResolvedEffects resolve_effects(const Exploration& explored, const LiftedTask& task) {
+ResolvedEffects resolve_effects(const Exploration& explored, const LiftedTask& task,
+                                const Deadline& deadline) {
+  Poller poll(deadline);
   const Domain& domain = *task.domain;
   auto fluent = [&](PredicateId p) { return explored.fluent_predicate[p] != 0; };
   ResolvedEffects out;
@@ -94,6 +103,7 @@ ResolvedEffects resolve_effects(const Exploration& explored, const LiftedTask& t
   }
   std::vector<ObjectId> scratch;
   for (int32_t op = 0; op < n; ++op) {
+    poll();
     const ActionId a = explored.action[op];
     const ActionSchema& schema = domain.actions[a];
     const ObjectId* args = explored.args.data() + explored.args_begin[op];
@@ -143,7 +153,9 @@ StaticAtoms find_static_atoms(const Exploration& explored, const Rows& deletes) 
 
 // One pass in canonical order writes every row of the final instances sequentially.
 Instances canonical_instances(Exploration& explored, std::vector<int32_t> order,
-                              ResolvedEffects effects, const StaticAtoms& statics) {
+                              ResolvedEffects effects, const StaticAtoms& statics,
+                              const Deadline& deadline) {
+  Poller poll(deadline);
   const std::vector<uint8_t>& static_true = statics.always_true;
   const int32_t n = explored.num_instances();
   auto append_clean = [&](Rows& target, std::span<const int32_t> source, bool drop_static) {
@@ -181,6 +193,7 @@ Instances canonical_instances(Exploration& explored, std::vector<int32_t> order,
   out.action.resize(n);
   out.alive.assign(n, 1);
   for (int32_t i = 0; i < n; ++i) {
+    poll();
     const int32_t op = order[i];
     out.action[i] = explored.action[op];
     out.args.insert(out.args.end(), explored.args.begin() + explored.args_begin[op],
@@ -212,7 +225,8 @@ Instances canonical_instances(Exploration& explored, std::vector<int32_t> order,
 }
 
 RelevantAtoms relevant_atoms(const Exploration& explored, const StaticAtoms& statics,
-                             const std::vector<int32_t>& object_rank) {
+                             const std::vector<int32_t>& object_rank, const Deadline& deadline) {
+  Poller poll(deadline);
   const AtomTable& atoms = explored.atoms;
   RelevantAtoms out;
   for (int32_t a = 0; a < atoms.size(); ++a) {
@@ -221,6 +235,7 @@ RelevantAtoms relevant_atoms(const Exploration& explored, const StaticAtoms& sta
     }
   }
   std::sort(out.atoms.begin(), out.atoms.end(), [&](int32_t x, int32_t y) {
+    poll();
     if (atoms.predicate(x) != atoms.predicate(y)) return atoms.predicate(x) < atoms.predicate(y);
     auto ax = atoms.args(x), ay = atoms.args(y);
     for (size_t k = 0; k < ax.size() && k < ay.size(); ++k) {

@@ -31,15 +31,18 @@ namespace flax::grounding {
 
 std::vector<int32_t> rank_objects(const LiftedTask& task);
 
+// Every function below that takes a Deadline throws TimeUp once it has expired.
 std::vector<int32_t> canonical_instance_order(const Exploration& explored, const LiftedTask& task,
-                                              const std::vector<int32_t>& object_rank);
+                                              const std::vector<int32_t>& object_rank,
+                                              const Deadline& deadline);
 
 struct ResolvedEffects {
   Rows negative;  // per instance (discovery order): atoms of negative fluent preconditions
   Rows deletes;   // per instance (discovery order): atoms deleted and not added
 };
 
-ResolvedEffects resolve_effects(const Exploration& explored, const LiftedTask& task);
+ResolvedEffects resolve_effects(const Exploration& explored, const LiftedTask& task,
+                                const Deadline& deadline);
 
 struct StaticAtoms {
   std::vector<uint8_t> always_true;  // per atom: static and true
@@ -63,7 +66,8 @@ struct Instances {
 
 // Takes `order` and `effects` by value: both are released before it returns.
 Instances canonical_instances(Exploration& explored, std::vector<int32_t> order,
-                              ResolvedEffects effects, const StaticAtoms& statics);
+                              ResolvedEffects effects, const StaticAtoms& statics,
+                              const Deadline& deadline);
 
 struct RelevantAtoms {
   std::vector<int32_t> atoms;     // canonical order
@@ -71,6 +75,6 @@ struct RelevantAtoms {
 };
 
 RelevantAtoms relevant_atoms(const Exploration& explored, const StaticAtoms& statics,
-                             const std::vector<int32_t>& object_rank);
+                             const std::vector<int32_t>& object_rank, const Deadline& deadline);
 
 }  // namespace flax::grounding

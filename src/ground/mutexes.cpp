@@ -13,12 +13,13 @@ namespace {
 // `members` (instance_of[a] == id exactly for them).
 bool instance_holds(const Exploration& explored, const Instances& instances, const Rows& adders,
                     const std::vector<int32_t>& members, int32_t id,
-                    const std::vector<int32_t>& instance_of) {
+                    const std::vector<int32_t>& instance_of, Poller& poll) {
   int initially = 0;
   for (int32_t a : members) initially += explored.initially_true[a];
   if (initially > 1) return false;
   for (int32_t a : members) {
     for (int32_t op : adders.row(a)) {
+      poll();
       std::span<const int32_t> pre = instances.pre.row(op);
       int fresh = 0;
       for (int32_t b : instances.adds.row(op)) {
@@ -51,12 +52,14 @@ MutexGroups prove_mutexes(const LiftedTask& task, const Exploration& explored,
   std::vector<int32_t> instance_of(atoms.size(), -1);
   std::vector<std::vector<int32_t>> found;
   std::vector<ObjectId> key;
+  Poller poll(deadline);
   for (size_t i = 0; i < invariants.size(); ++i) {
     const Invariant& invariant = invariants[i];
     AtomTable keys;
     std::vector<std::vector<int32_t>> members;
     std::vector<int32_t> touched;
     for (int32_t a : relevant.atoms) {
+      poll();
       const PredicateId p = atoms.predicate(a);
       const InvariantPart* part = nullptr;
       for (const auto& candidate : invariant.parts) {
@@ -75,7 +78,7 @@ MutexGroups prove_mutexes(const LiftedTask& task, const Exploration& explored,
     for (size_t id = 0; id < members.size(); ++id) {
       if (members[id].size() < 2) continue;
       if (instance_holds(explored, instances, adders, members[id], static_cast<int32_t>(id),
-                         instance_of)) {
+                         instance_of, poll)) {
         found.push_back(std::move(members[id]));
       }
     }

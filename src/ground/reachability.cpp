@@ -10,24 +10,19 @@
 namespace flax::grounding {
 namespace {
 
-enum class StepKind { kScan, kCheck, kEnumerate, kNegativeStatic, kEqual, kNotEqual };
-
-struct Step {
-  StepKind kind = StepKind::kScan;
-  int index = 0;  // positive literal, negative literal, (in)equality, or parameter (kEnumerate)
-  bool exclude_trigger = false;  // a fluent literal before the trigger must not reuse its atom
-};
-
-struct Plan {
-  int trigger = -1;  // index into CompiledSchema::positive, or -1 for "run once"
-  std::vector<Step> steps;
-};
-
 struct CompiledLiteral {
   PredicateId predicate = 0;
   std::vector<Term> args;
   bool fluent = false;
   int record_slot = -1;  // position among the fluent positive literals
+};
+
+// A test that needs no atom of its own: a negative static literal, `=` or `not =`. It is checked
+// as soon as its last parameter is bound (`kind` and the index into the schema's list).
+enum class FilterKind : uint8_t { kNegativeStatic, kEqual, kNotEqual };
+struct Filter {
+  FilterKind kind = FilterKind::kEqual;
+  int index = 0;
 };
 
 struct CompiledSchema {
@@ -39,8 +34,10 @@ struct CompiledSchema {
   std::vector<std::pair<Term, Term>> not_equal;
   std::vector<std::vector<ObjectId>> parameter_objects;  // per parameter
   std::vector<std::vector<uint8_t>> parameter_allows;    // per parameter, per object
+  std::vector<std::vector<Filter>> filters_of;           // per parameter: the filters naming it
+  std::vector<Filter> constant_filters;                  // filters naming no parameter
+  std::vector<int> free_parameters;  // in no positive literal; smallest type first
   int num_fluent_positive = 0;
-  std::vector<Plan> plans;  // one per fluent positive literal, or a single run-once plan
 };
 
 class Explorer {
@@ -69,6 +66,7 @@ class Explorer {
       if (!literal.negated) goal.push_back(literal.atom);
     }
     size_t goal_found = 0;
+    std::vector<int32_t> goal_ids;
     int64_t bound = -1;
     bool cut = false;
     int32_t cut_instances = 0;
@@ -82,15 +80,20 @@ class Explorer {
         continue;
       }
       if (bound < 0) {
-        while (goal_found < goal.size() &&
-               result_.atoms.find(goal[goal_found].predicate, goal[goal_found].args) >= 0) {
+        while (goal_found < goal.size()) {
+          const int32_t g = result_.atoms.find(goal[goal_found].predicate, goal[goal_found].args);
+          if (g < 0) break;
+          goal_ids.push_back(g);
           ++goal_found;
         }
-        if (goal_found == goal.size()) {
+        // Every instance still to come costs more than `cost`, so an atom costing at most
+        // cost + 1 has its final cost: the goal's cost is taken once all of its atoms have theirs
+        // (the exact h^add, whatever order the joins found the atoms in).
+        if (goal_found == goal.size() &&
+            std::all_of(goal_ids.begin(), goal_ids.end(),
+                        [&](int32_t g) { return cost_[g] <= cost + 1; })) {
           int64_t goal_cost = 0;
-          for (const GroundAtom& atom : goal) {
-            goal_cost += cost_[result_.atoms.find(atom.predicate, atom.args)];
-          }
+          for (int32_t g : goal_ids) goal_cost += cost_[g];
           outcome.goal_cost = goal_cost;
           // A goal of cost 0 still gets a bound that grows with the factor, so that rounds of
           // growing factors always end with a complete exploration.
@@ -122,9 +125,8 @@ class Explorer {
  private:
   void process(int32_t atom) {
     mark_processed(atom);
-    for (auto [schema_index, plan_index] : triggers_[result_.atoms.predicate(atom)]) {
-      CompiledSchema& schema = schemas_[schema_index];
-      execute(schema, schema.plans[plan_index], atom);
+    for (auto [schema_index, literal_index] : triggers_[result_.atoms.predicate(atom)]) {
+      execute(schemas_[schema_index], literal_index, atom);
     }
   }
 
@@ -161,7 +163,6 @@ class Explorer {
       processed_.push_back(0);
       if (!result_.fluent_predicate[atom.predicate]) mark_processed(id);
     }
-    collect_static_statistics();
     for (ActionId a = 0; a < static_cast<ActionId>(domain.actions.size()); ++a) compile(a);
     if (bounded_) {
       cost_.assign(result_.atoms.size(), 0);
@@ -171,7 +172,7 @@ class Explorer {
     }
 
     for (CompiledSchema& schema : schemas_) {
-      if (schema.num_fluent_positive == 0) execute(schema, schema.plans[0], -1);
+      if (schema.num_fluent_positive == 0) execute(schema, -1, -1);
     }
   }
   void mark_fluent(PredicateId predicate) {
@@ -204,25 +205,6 @@ class Explorer {
     auto args = result_.atoms.args(id);
     for (size_t k = 0; k < args.size(); ++k) {
       position_list(predicate, static_cast<int>(k), args[k]).push_back(id);
-    }
-  }
-
-  // Average number of initial facts per value at each argument position of a static predicate:
-  // the join planner's estimate of a lookup's fan-out.
-  void collect_static_statistics() {
-    const Domain& domain = *task_.domain;
-    distinct_values_.assign(domain.predicates.size(), {});
-    for (size_t p = 0; p < domain.predicates.size(); ++p) {
-      if (result_.fluent_predicate[p]) continue;
-      const int arity = domain.predicates[p].arity();
-      distinct_values_[p].assign(arity, 0);
-      for (int k = 0; k < arity; ++k) {
-        int distinct = 0;
-        for (ObjectId o = 0; o < task_.num_objects(); ++o) {
-          if (!position_list(static_cast<PredicateId>(p), k, o).empty()) ++distinct;
-        }
-        distinct_values_[p][k] = distinct;
-      }
     }
   }
 
@@ -260,128 +242,49 @@ class Explorer {
       if (fluent) compiled.record_slot = schema.num_fluent_positive++;
       schema.positive.push_back(std::move(compiled));
     }
-    if (schema.num_fluent_positive == 0) {
-      schema.plans.push_back(make_plan(schema, -1));
-    } else {
-      for (int i = 0; i < static_cast<int>(schema.positive.size()); ++i) {
-        if (!schema.positive[i].fluent) continue;
-        triggers_[schema.positive[i].predicate].emplace_back(static_cast<int>(schemas_.size()),
-                                                             static_cast<int>(schema.plans.size()));
-        schema.plans.push_back(make_plan(schema, i));
+    for (int i = 0; i < static_cast<int>(schema.positive.size()); ++i) {
+      if (!schema.positive[i].fluent) continue;
+      triggers_[schema.positive[i].predicate].emplace_back(static_cast<int>(schemas_.size()), i);
+    }
+    // Filters, by the parameters they name.
+    schema.filters_of.assign(schema.num_parameters, {});
+    auto add_filter = [&](Filter filter, const std::vector<Term>& terms) {
+      std::vector<int> named;
+      for (const Term& term : terms) {
+        if (!term.is_parameter()) continue;
+        const int p = term.parameter_index();
+        if (std::find(named.begin(), named.end(), p) == named.end()) named.push_back(p);
       }
+      if (named.empty()) schema.constant_filters.push_back(filter);
+      for (int p : named) schema.filters_of[p].push_back(filter);
+    };
+    for (size_t i = 0; i < schema.negative_static.size(); ++i) {
+      add_filter({FilterKind::kNegativeStatic, static_cast<int>(i)},
+                 schema.negative_static[i].args);
     }
-    schemas_.push_back(std::move(schema));
-  }
-
-  static bool term_bound(const Term& term, const std::vector<uint8_t>& bound) {
-    return !term.is_parameter() || bound[term.parameter_index()];
-  }
-
-  double estimate(const CompiledSchema& schema, const CompiledLiteral& literal,
-                  const std::vector<uint8_t>& bound) const {
-    if (!literal.fluent) {
-      double size = static_cast<double>(by_predicate_[literal.predicate].size());
-      for (size_t k = 0; k < literal.args.size(); ++k) {
-        if (term_bound(literal.args[k], bound)) {
-          size /= std::max(1, distinct_values_[literal.predicate][k]);
-        }
-      }
-      return size;
+    for (size_t i = 0; i < schema.equal.size(); ++i) {
+      const std::vector<Term> terms{schema.equal[i].first, schema.equal[i].second};
+      add_filter({FilterKind::kEqual, static_cast<int>(i)}, terms);
     }
-    double size = 1.0;
-    std::vector<int> seen;
-    for (const Term& term : literal.args) {
-      if (term_bound(term, bound)) continue;
-      const int p = term.parameter_index();
-      if (std::find(seen.begin(), seen.end(), p) != seen.end()) continue;
-      seen.push_back(p);
-      size *= static_cast<double>(schema.parameter_objects[p].size());
+    for (size_t i = 0; i < schema.not_equal.size(); ++i) {
+      const std::vector<Term> terms{schema.not_equal[i].first, schema.not_equal[i].second};
+      add_filter({FilterKind::kNotEqual, static_cast<int>(i)}, terms);
     }
-    return size;
-  }
-
-  Plan make_plan(const CompiledSchema& schema, int trigger) const {
-    Plan plan;
-    plan.trigger = trigger;
-    std::vector<uint8_t> bound(schema.num_parameters, 0);
-    std::vector<uint8_t> positive_done(schema.positive.size(), 0);
-    std::vector<uint8_t> negative_done(schema.negative_static.size(), 0);
-    std::vector<uint8_t> equal_done(schema.equal.size(), 0);
-    std::vector<uint8_t> not_equal_done(schema.not_equal.size(), 0);
-    auto bind_literal = [&](const CompiledLiteral& literal) {
+    std::vector<uint8_t> in_positive(schema.num_parameters, 0);
+    for (const CompiledLiteral& literal : schema.positive) {
       for (const Term& term : literal.args) {
-        if (term.is_parameter()) bound[term.parameter_index()] = 1;
+        if (term.is_parameter()) in_positive[term.parameter_index()] = 1;
       }
-    };
-    auto all_bound = [&](const std::vector<Term>& terms) {
-      return std::all_of(terms.begin(), terms.end(),
-                         [&](const Term& t) { return term_bound(t, bound); });
-    };
-    const int trigger_slot = trigger >= 0 ? schema.positive[trigger].record_slot : -1;
-    auto positive_step = [&](int i, StepKind kind) {
-      const CompiledLiteral& literal = schema.positive[i];
-      Step step{kind, i, literal.fluent && literal.record_slot < trigger_slot};
-      plan.steps.push_back(step);
-      positive_done[i] = 1;
-    };
-    if (trigger >= 0) {
-      positive_done[trigger] = 1;
-      bind_literal(schema.positive[trigger]);
     }
-    while (true) {
-      // Cheap filters go as early as their terms allow.
-      for (size_t i = 0; i < schema.positive.size(); ++i) {
-        if (!positive_done[i] && all_bound(schema.positive[i].args)) {
-          positive_step(static_cast<int>(i), StepKind::kCheck);
-        }
-      }
-      for (size_t i = 0; i < schema.negative_static.size(); ++i) {
-        if (!negative_done[i] && all_bound(schema.negative_static[i].args)) {
-          plan.steps.push_back({StepKind::kNegativeStatic, static_cast<int>(i), false});
-          negative_done[i] = 1;
-        }
-      }
-      for (size_t i = 0; i < schema.equal.size(); ++i) {
-        if (!equal_done[i] && all_bound({schema.equal[i].first, schema.equal[i].second})) {
-          plan.steps.push_back({StepKind::kEqual, static_cast<int>(i), false});
-          equal_done[i] = 1;
-        }
-      }
-      for (size_t i = 0; i < schema.not_equal.size(); ++i) {
-        if (!not_equal_done[i] &&
-            all_bound({schema.not_equal[i].first, schema.not_equal[i].second})) {
-          plan.steps.push_back({StepKind::kNotEqual, static_cast<int>(i), false});
-          not_equal_done[i] = 1;
-        }
-      }
-      int best = -1;
-      double best_estimate = std::numeric_limits<double>::infinity();
-      for (size_t i = 0; i < schema.positive.size(); ++i) {
-        if (positive_done[i]) continue;
-        const double e = estimate(schema, schema.positive[i], bound);
-        if (e < best_estimate) {
-          best_estimate = e;
-          best = static_cast<int>(i);
-        }
-      }
-      if (best >= 0) {
-        positive_step(best, StepKind::kScan);
-        bind_literal(schema.positive[best]);
-        continue;
-      }
-      int parameter = -1;
-      for (int p = 0; p < schema.num_parameters; ++p) {
-        if (bound[p]) continue;
-        if (parameter < 0 ||
-            schema.parameter_objects[p].size() < schema.parameter_objects[parameter].size()) {
-          parameter = p;
-        }
-      }
-      if (parameter < 0) break;
-      plan.steps.push_back({StepKind::kEnumerate, parameter, false});
-      bound[parameter] = 1;
+    for (int p = 0; p < schema.num_parameters; ++p) {
+      if (!in_positive[p]) schema.free_parameters.push_back(p);
     }
-    return plan;
+    std::stable_sort(schema.free_parameters.begin(), schema.free_parameters.end(),
+                     [&](int a, int b) {
+                       return schema.parameter_objects[a].size() <
+                              schema.parameter_objects[b].size();
+                     });
+    schemas_.push_back(std::move(schema));
   }
 
   ObjectId value_of(const Term& term) const {
@@ -420,36 +323,17 @@ class Explorer {
     return false;
   }
 
-  int32_t lookup(const CompiledLiteral& literal) {
-    scratch_.clear();
-    for (const Term& term : literal.args) scratch_.push_back(value_of(term));
-    return result_.atoms.find(literal.predicate, scratch_);
-  }
-
-  // The processed atom that `literal` denotes under the current bindings, or -1. The index lists
-  // hold exactly the processed atoms, and they are short for bound arguments (a cell's
-  // neighbours, an object's position), so scanning the shortest beats hashing the tuple.
-  int32_t find_processed(const CompiledLiteral& literal) {
+  // The processed atom among `candidates` (an index list holding every processed atom that
+  // could match) equal to `values`, or -1. Short lists (a cell's neighbours, an object's position)
+  // are scanned; a long one is skipped for a hash lookup.
+  int32_t find_processed(PredicateId predicate, const std::vector<int32_t>& candidates,
+                         const ObjectId* values, size_t arity) const {
     constexpr size_t kMaxScan = 8;
-    const size_t arity = literal.args.size();
-    ObjectId values[16];
-    if (arity > 16) {
-      const int32_t id = lookup(literal);
+    if (candidates.size() > kMaxScan) {
+      const int32_t id = result_.atoms.find(predicate, {values, arity});
       return id >= 0 && processed_[id] ? id : -1;
     }
-    const std::vector<int32_t>* shortest = &by_predicate_[literal.predicate];
-    for (size_t k = 0; k < arity; ++k) {
-      values[k] = value_of(literal.args[k]);
-      if (shortest->size() <= 1) continue;
-      const std::vector<int32_t>& list =
-          position_list(literal.predicate, static_cast<int>(k), values[k]);
-      if (list.size() < shortest->size()) shortest = &list;
-    }
-    if (shortest->size() > kMaxScan) {
-      const int32_t id = result_.atoms.find(literal.predicate, {values, arity});
-      return id >= 0 && processed_[id] ? id : -1;
-    }
-    for (int32_t id : *shortest) {
+    for (int32_t id : candidates) {
       const ObjectId* args = result_.atoms.args(id).data();
       size_t k = 0;
       while (k < arity && args[k] == values[k]) ++k;
@@ -458,83 +342,169 @@ class Explorer {
     return -1;
   }
 
-  void execute(CompiledSchema& schema, const Plan& plan, int32_t trigger_atom) {
-    binding_.assign(schema.num_parameters, -1);
-    matched_.assign(schema.num_fluent_positive, -1);
-    trigger_atom_ = trigger_atom;
-    bound_stack_.clear();
-    if (plan.trigger >= 0) {
-      const CompiledLiteral& literal = schema.positive[plan.trigger];
-      if (!unify(schema, literal, trigger_atom, bound_stack_, 0)) return;
-      matched_[literal.record_slot] = trigger_atom;
+  // Whether the filter holds; one naming an unbound parameter holds for now (it is checked again
+  // when its last parameter is bound).
+  bool filter_holds(const CompiledSchema& schema, const Filter& filter) {
+    switch (filter.kind) {
+      case FilterKind::kEqual: {
+        const auto& [a, b] = schema.equal[filter.index];
+        const ObjectId x = value_of(a);
+        const ObjectId y = value_of(b);
+        return x < 0 || y < 0 || x == y;
+      }
+      case FilterKind::kNotEqual: {
+        const auto& [a, b] = schema.not_equal[filter.index];
+        const ObjectId x = value_of(a);
+        const ObjectId y = value_of(b);
+        return x < 0 || y < 0 || x != y;
+      }
+      case FilterKind::kNegativeStatic: {
+        const CompiledLiteral& literal = schema.negative_static[filter.index];
+        scratch_.clear();
+        for (const Term& term : literal.args) {
+          const ObjectId v = value_of(term);
+          if (v < 0) return true;
+          scratch_.push_back(v);
+        }
+        const int32_t id = result_.atoms.find(literal.predicate, scratch_);
+        return id < 0 || !processed_[id];
+      }
     }
-    join(schema, plan, 0);
+    return true;
   }
 
-  void join(CompiledSchema& schema, const Plan& plan, size_t step_index) {
-    if (step_index == plan.steps.size()) {
+  // The filters naming a parameter bound since `mark` (in bound_stack_) all hold.
+  bool filters_hold(const CompiledSchema& schema, size_t mark) {
+    for (size_t k = mark; k < bound_stack_.size(); ++k) {
+      for (const Filter& filter : schema.filters_of[bound_stack_[k]]) {
+        if (!filter_holds(schema, filter)) return false;
+      }
+    }
+    return true;
+  }
+
+  void poll() {
+    if ((++work_ & 4095) == 0 && deadline_.expired()) throw TimeUp{};
+  }
+
+  // Runs the join of `schema` with its positive literal `trigger` (or none: -1) bound to
+  // `trigger_atom`.
+  void execute(CompiledSchema& schema, int trigger, int32_t trigger_atom) {
+    binding_.assign(schema.num_parameters, -1);
+    matched_.assign(schema.num_fluent_positive, -1);
+    done_.assign(schema.positive.size(), 0);
+    trigger_atom_ = trigger_atom;
+    trigger_slot_ = -1;
+    bound_stack_.clear();
+    for (const Filter& filter : schema.constant_filters) {
+      if (!filter_holds(schema, filter)) return;
+    }
+    int remaining = static_cast<int>(schema.positive.size());
+    if (trigger >= 0) {
+      const CompiledLiteral& literal = schema.positive[trigger];
+      if (!unify(schema, literal, trigger_atom, bound_stack_, 0)) return;
+      if (!filters_hold(schema, 0)) return;
+      matched_[literal.record_slot] = trigger_atom;
+      trigger_slot_ = literal.record_slot;
+      done_[trigger] = 1;
+      --remaining;
+    }
+    join(schema, remaining);
+  }
+
+  // The join, planned as it runs: of the positive literals not yet matched, a fully bound one is
+  // a lookup and goes first; otherwise the one with the shortest index list under the current
+  // bindings (the list of the predicate, or of a bound argument position) is scanned. An empty
+  // list ends the branch before anything else is tried, so a literal that cannot match yet (no
+  // `upon` atom processed) costs one look at its list, whatever the order of the schema.
+  // Filters are checked as soon as their parameters are bound; parameters in no positive literal
+  // are enumerated last. The order affects only the work, never the instances found.
+  void join(CompiledSchema& schema, int remaining) {
+    if (remaining == 0) {
+      enumerate(schema, 0);
+      return;
+    }
+    int best = -1;
+    bool best_bound = false;
+    const std::vector<int32_t>* best_list = nullptr;
+    ObjectId values[16];
+    for (size_t i = 0; i < schema.positive.size(); ++i) {
+      if (done_[i]) continue;
+      const CompiledLiteral& literal = schema.positive[i];
+      const std::vector<int32_t>* list = &by_predicate_[literal.predicate];
+      bool all_bound = true;
+      const size_t arity = literal.args.size();
+      for (size_t k = 0; k < arity; ++k) {
+        const ObjectId v = value_of(literal.args[k]);
+        if (k < 16) values[k] = v;
+        if (v < 0) {
+          all_bound = false;
+          continue;
+        }
+        const std::vector<int32_t>& by_value =
+            position_list(literal.predicate, static_cast<int>(k), v);
+        if (by_value.size() < list->size()) list = &by_value;
+      }
+      if (list->empty()) return;
+      if (all_bound && arity <= 16) {
+        best = static_cast<int>(i);
+        best_bound = true;
+        best_list = list;
+        break;
+      }
+      if (best_list == nullptr || list->size() < best_list->size()) {
+        best = static_cast<int>(i);
+        best_list = list;
+      }
+    }
+    const CompiledLiteral& literal = schema.positive[best];
+    const bool exclude_trigger = literal.fluent && literal.record_slot < trigger_slot_;
+    done_[best] = 1;
+    if (best_bound) {
+      poll();
+      const int32_t id =
+          find_processed(literal.predicate, *best_list, values, literal.args.size());
+      if (id >= 0 && !(exclude_trigger && id == trigger_atom_)) {
+        if (literal.record_slot >= 0) matched_[literal.record_slot] = id;
+        join(schema, remaining - 1);
+      }
+      done_[best] = 0;
+      return;
+    }
+    const size_t mark = bound_stack_.size();
+    // Index lists only grow at the end, and not during a join: iterate by position anyway.
+    const std::vector<int32_t>& candidates = *best_list;
+    const size_t count = candidates.size();
+    for (size_t c = 0; c < count; ++c) {
+      poll();
+      const int32_t id = candidates[c];
+      if (exclude_trigger && id == trigger_atom_) continue;
+      if (!unify(schema, literal, id, bound_stack_, mark)) continue;
+      if (filters_hold(schema, mark)) {
+        if (literal.record_slot >= 0) matched_[literal.record_slot] = id;
+        join(schema, remaining - 1);
+      }
+      undo(bound_stack_, mark);
+    }
+    done_[best] = 0;
+  }
+
+  // Binds the parameters in no positive literal, from `next` on in schema.free_parameters.
+  void enumerate(CompiledSchema& schema, size_t next) {
+    if (next == schema.free_parameters.size()) {
       emit(schema);
       return;
     }
-    const Step& step = plan.steps[step_index];
-    switch (step.kind) {
-      case StepKind::kCheck: {
-        const CompiledLiteral& literal = schema.positive[step.index];
-        const int32_t id = find_processed(literal);
-        if (id < 0) return;
-        if (step.exclude_trigger && id == trigger_atom_) return;
-        if (literal.record_slot >= 0) matched_[literal.record_slot] = id;
-        join(schema, plan, step_index + 1);
-        return;
-      }
-      case StepKind::kScan: {
-        const CompiledLiteral& literal = schema.positive[step.index];
-        const std::vector<int32_t>* candidates = &by_predicate_[literal.predicate];
-        for (size_t k = 0; k < literal.args.size(); ++k) {
-          const Term& term = literal.args[k];
-          if (term.is_parameter() && binding_[term.parameter_index()] < 0) continue;
-          const std::vector<int32_t>& list =
-              position_list(literal.predicate, static_cast<int>(k), value_of(term));
-          if (list.size() < candidates->size()) candidates = &list;
-        }
-        const size_t mark = bound_stack_.size();
-        // Index lists only grow at the end, and not during a join: iterate by position anyway.
-        const size_t count = candidates->size();
-        for (size_t c = 0; c < count; ++c) {
-          const int32_t id = (*candidates)[c];
-          if (step.exclude_trigger && id == trigger_atom_) continue;
-          if (!unify(schema, literal, id, bound_stack_, mark)) continue;
-          if (literal.record_slot >= 0) matched_[literal.record_slot] = id;
-          join(schema, plan, step_index + 1);
-          undo(bound_stack_, mark);
-        }
-        return;
-      }
-      case StepKind::kEnumerate: {
-        for (ObjectId o : schema.parameter_objects[step.index]) {
-          binding_[step.index] = o;
-          join(schema, plan, step_index + 1);
-        }
-        binding_[step.index] = -1;
-        return;
-      }
-      case StepKind::kNegativeStatic:
-        if (find_processed(schema.negative_static[step.index]) >= 0) return;
-        join(schema, plan, step_index + 1);
-        return;
-      case StepKind::kEqual: {
-        const auto& [a, b] = schema.equal[step.index];
-        if (value_of(a) != value_of(b)) return;
-        join(schema, plan, step_index + 1);
-        return;
-      }
-      case StepKind::kNotEqual: {
-        const auto& [a, b] = schema.not_equal[step.index];
-        if (value_of(a) == value_of(b)) return;
-        join(schema, plan, step_index + 1);
-        return;
-      }
+    const int p = schema.free_parameters[next];
+    const size_t mark = bound_stack_.size();
+    for (ObjectId o : schema.parameter_objects[p]) {
+      poll();
+      binding_[p] = o;
+      bound_stack_.push_back(p);
+      if (filters_hold(schema, mark)) enumerate(schema, next + 1);
+      bound_stack_.pop_back();
     }
+    binding_[p] = -1;
   }
 
   void emit(const CompiledSchema& schema) {
@@ -578,12 +548,15 @@ class Explorer {
   std::vector<std::vector<int32_t>> by_predicate_;
   std::vector<size_t> position_base_;
   std::vector<std::vector<int32_t>> by_position_;
-  std::vector<std::vector<int>> distinct_values_;
   std::vector<std::vector<std::pair<int, int>>> triggers_;  // predicate -> (schema, plan)
   std::vector<CompiledSchema> schemas_;
   std::vector<ObjectId> binding_;
   std::vector<int32_t> matched_;
   std::vector<int> bound_stack_;
+  std::vector<uint8_t> done_;  // per positive literal of the running schema: matched
+  int trigger_slot_ = -1;
+  uint64_t work_ = 0;
+  int64_t debug_cost_ = -1;  // join steps, for the deadline polls
   std::vector<ObjectId> scratch_;
   int32_t trigger_atom_ = -1;
   uint64_t emitted_ = 0;

@@ -27,6 +27,23 @@ namespace flax::grounding {
 
 struct TimeUp {};
 
+// Polls a deadline on every 2^shift-th call (a steady-clock read costs ~20 ns, a call of a
+// grounding loop a few): throws TimeUp once it has expired. Every stage's long loops call one, so
+// grounding stops within milliseconds of its deadline (docs/grounding.md, "Limits").
+class Poller {
+ public:
+  explicit Poller(const Deadline& deadline, int shift = 12)
+      : deadline_(deadline), mask_((uint64_t{1} << shift) - 1) {}
+  void operator()() {
+    if ((++count_ & mask_) == 0 && deadline_.expired()) throw TimeUp{};
+  }
+
+ private:
+  const Deadline& deadline_;
+  uint64_t mask_;
+  uint64_t count_ = 0;
+};
+
 struct Exploration {
   AtomTable atoms;
   std::vector<uint8_t> fluent_predicate;  // per predicate

@@ -12,7 +12,7 @@ namespace {
 // adds another member.
 void keep_expressible(const Instances& instances, const Rows& deleters,
                       std::vector<int32_t>& members, std::vector<uint32_t>& mark,
-                      uint32_t& stamp) {
+                      uint32_t& stamp, Poller& poll) {
   bool changed = true;
   while (changed && members.size() >= 2) {
     changed = false;
@@ -22,6 +22,7 @@ void keep_expressible(const Instances& instances, const Rows& deleters,
       const int32_t d = members[i];
       bool expressible = true;
       for (int32_t op : deleters.row(d)) {
+        poll();
         if (!instances.alive[op] || contains(instances.pre.row(op), d)) continue;
         bool determined = false;
         for (int32_t b : instances.adds.row(op)) determined = determined || mark[b] == stamp;
@@ -47,7 +48,9 @@ void keep_expressible(const Instances& instances, const Rows& deleters,
 std::vector<std::vector<int32_t>> choose_variables(size_t num_atoms, const Instances& instances,
                                                    const Rows& deleters, const GoalAtoms& goal,
                                                    const RelevantAtoms& relevant,
-                                                   const MutexGroups& mutexes) {
+                                                   const MutexGroups& mutexes,
+                                                   const Deadline& deadline) {
+  Poller poll(deadline);
   std::vector<uint8_t> binary_only(num_atoms, 0);
   for (size_t op = 0; op < instances.alive.size(); ++op) {
     if (!instances.alive[op]) continue;
@@ -69,7 +72,7 @@ std::vector<std::vector<int32_t>> choose_variables(size_t num_atoms, const Insta
     queue.pop();
     std::vector<int32_t>& members = current[static_cast<size_t>(-negative_index)];
     std::erase_if(members, [&](int32_t a) { return covered[a] || binary_only[a]; });
-    keep_expressible(instances, deleters, members, mark, stamp);
+    keep_expressible(instances, deleters, members, mark, stamp, poll);
     if (members.size() < 2) continue;
     if (members.size() < size) {
       queue.emplace(members.size(), negative_index);

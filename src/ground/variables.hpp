@@ -26,6 +26,7 @@ namespace flax::grounding {
 std::vector<std::vector<int32_t>> choose_variables(size_t num_atoms, const Instances& instances,
                                                    const Rows& deleters, const GoalAtoms& goal,
                                                    const RelevantAtoms& relevant,
-                                                   const MutexGroups& mutexes);
+                                                   const MutexGroups& mutexes,
+                                                   const Deadline& deadline);
 
 }  // namespace flax::grounding

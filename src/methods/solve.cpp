@@ -160,9 +160,14 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
   SolveResult result;
   double ground_seconds = 0.0;
   double factor = policy.first_factor;
+  // Once a round was cut, the task's exploration is known to exceed auto's threshold (that is
+  // what let the round cut it): later rounds skip the capped whole-task attempt.
+  bool known_too_big = false;
   for (int round = 1;; ++round, factor *= policy.growth) {
     PartialGroundingOptions partial{factor, 0};
-    if (policy.mode == GroundingMode::kAuto) partial.full_below = policy.auto_full_below;
+    if (policy.mode == GroundingMode::kAuto && !known_too_big) {
+      partial.full_below = policy.auto_full_below;
+    }
     GroundingResult grounded;
     try {
       grounded = ground_partial(task, partial, options.deadline);
@@ -179,6 +184,7 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
     result.grounding.seconds = ground_seconds;
     result.grounding.rounds = round;
     const bool cut = grounded.stats.partial;
+    known_too_big = known_too_big || cut;
     if (!take_grounding(grounded, result)) {
       if (cut && grounded.status == GroundingStatus::kUnsolvable) continue;
       break;
