@@ -89,9 +89,10 @@ class Explorer {
         // Every instance still to come costs more than `cost`, so an atom costing at most
         // cost + 1 has its final cost: the goal's cost is taken once all of its atoms have theirs
         // (the exact h^add, whatever order the joins found the atoms in).
+        const int64_t final_below = cost + 1;  // (a structured binding: not captured, for clang)
         if (goal_found == goal.size() &&
             std::all_of(goal_ids.begin(), goal_ids.end(),
-                        [&](int32_t g) { return cost_[g] <= cost + 1; })) {
+                        [&](int32_t g) { return cost_[g] <= final_below; })) {
           int64_t goal_cost = 0;
           for (int32_t g : goal_ids) goal_cost += cost_[g];
           outcome.goal_cost = goal_cost;
@@ -555,8 +556,7 @@ class Explorer {
   std::vector<int> bound_stack_;
   std::vector<uint8_t> done_;  // per positive literal of the running schema: matched
   int trigger_slot_ = -1;
-  uint64_t work_ = 0;
-  int64_t debug_cost_ = -1;  // join steps, for the deadline polls
+  uint64_t work_ = 0;  // join steps, for the deadline polls
   std::vector<ObjectId> scratch_;
   int32_t trigger_atom_ = -1;
   uint64_t emitted_ = 0;
