@@ -3,6 +3,7 @@
 // checks that every problem has a usable cache entry, and `flax train` then trains from it.
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -54,14 +55,24 @@ LabelSweep read_label_sweep(const std::string& dir) {
       field = std::string("$.") + name;
       return j.at(name);
     };
+    // Integers only: a float such as 1e30 would make get<int>() undefined.
+    auto get_int = [&](const char* name) -> int {
+      const json& value = get(name);
+      if (!value.is_number_integer() || value.get<int64_t>() < 0 ||
+          value.get<int64_t>() > std::numeric_limits<int>::max()) {
+        throw FlaxError(ExitCode::kBadInput,
+                        path + ": " + field + ": expected a non-negative integer");
+      }
+      return static_cast<int>(value.get<int64_t>());
+    };
     if (get("format").get<std::string>() != "flax-label-sweep" ||
-        get("version").get<int>() != kLabelSweepVersion) {
+        get_int("version") != kLabelSweepVersion) {
       throw FlaxError(ExitCode::kBadInput, path + ": not a version " +
                                                std::to_string(kLabelSweepVersion) +
                                                " label sweep");
     }
     sweep.id = get("id").get<std::string>();
-    sweep.array_size = get("array_size").get<int>();
+    sweep.array_size = get_int("array_size");
     sweep.domain = get("domain").get<std::string>();
     sweep.problems = get("problems").get<std::vector<std::string>>();
     sweep.labels.engine = get("engine").get<std::string>();

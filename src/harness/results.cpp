@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <type_traits>
 
 #include "flax/harness.hpp"
 #include "flax/errors.hpp"
@@ -65,22 +66,31 @@ T field(const json& j, const char* name, const std::string& where) {
   if (it == j.end()) {
     throw FlaxError(ExitCode::kBadInput, where + ": row has no \"" + std::string(name) + "\"");
   }
-  try {
-    return it->get<T>();
-  } catch (const json::exception&) {
-    throw FlaxError(ExitCode::kBadInput,
-                    where + ": row field \"" + std::string(name) + "\" has the wrong type");
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    // Range-checked: a float such as 1e30 is no int (the cast would be undefined).
+    if (const std::optional<T> v = jsonio::integral<T>(*it)) return *v;
+  } else {
+    try {
+      return it->get<T>();
+    } catch (const json::exception&) {
+    }
   }
+  throw FlaxError(ExitCode::kBadInput,
+                  where + ": row field \"" + std::string(name) + "\" has the wrong type");
 }
 
 template <typename T>
 T optional_field(const json& j, const char* name, T fallback) {
   auto it = j.find(name);
   if (it == j.end() || it->is_null()) return fallback;
-  try {
-    return it->get<T>();
-  } catch (const json::exception&) {
-    return fallback;
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    return jsonio::integral<T>(*it).value_or(fallback);
+  } else {
+    try {
+      return it->get<T>();
+    } catch (const json::exception&) {
+      return fallback;
+    }
   }
 }
 
@@ -110,8 +120,8 @@ Row row_from_json(std::string_view line, const std::string& where) {
   }
   row.plan_length = optional_field<int64_t>(j, "plan_length", 0);
   row.plan_cost = optional_field<int64_t>(j, "plan_cost", 0);
-  if (auto it = j.find("objects_total"); it != j.end() && it->is_number_integer()) {
-    row.objects_total = it->get<int64_t>();
+  if (auto it = j.find("objects_total"); it != j.end()) {
+    if (const std::optional<int64_t> v = jsonio::integral<int64_t>(*it)) row.objects_total = *v;
   }
   if (auto it = j.find("steps"); it != j.end() && it->is_array()) {
     for (size_t i = 0; i < it->size(); ++i) {

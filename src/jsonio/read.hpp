@@ -7,7 +7,10 @@
 // message names the member: "file: $.architecture.hidden: expected an integer, got string".
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <optional>
+#include <type_traits>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -45,6 +48,36 @@ Json parse(std::string_view text, const std::string& file, std::string_view expe
     throw FlaxError(ExitCode::kBadInput, file + ": malformed JSON, expected " +
                                              std::string(expected) + ": " + detail_of(e.what()));
   }
+}
+
+// The value as an integer of type T, if it is one: an integral number within T's range, written
+// as an integer or as a float such as 3.0 or 1e3. Otherwise nullopt: no conversion here is
+// undefined behaviour (a float past the type's range, or a fraction, is not an integer of T).
+template <class T, class Json>
+std::optional<T> integral(const Json& value) {
+  static_assert(std::is_integral_v<T> && !std::is_same_v<T, bool>);
+  using Limits = std::numeric_limits<T>;
+  if (value.is_number_unsigned()) {
+    const uint64_t v = value.template get<uint64_t>();
+    if (v > static_cast<uint64_t>(Limits::max())) return std::nullopt;
+    return static_cast<T>(v);
+  }
+  if (value.is_number_integer()) {
+    const int64_t v = value.template get<int64_t>();
+    if (v < 0 && !Limits::is_signed) return std::nullopt;
+    if (Limits::is_signed && v < static_cast<int64_t>(Limits::min())) return std::nullopt;
+    if (v > 0 && static_cast<uint64_t>(v) > static_cast<uint64_t>(Limits::max())) return std::nullopt;
+    return static_cast<T>(v);
+  }
+  if (value.is_number_float()) {
+    const double v = value.template get<double>();
+    // [-2^digits, 2^digits) for signed T, [0, 2^digits) for unsigned: exactly T's range.
+    const double bound = std::ldexp(1.0, Limits::digits);
+    if (!std::isfinite(v) || v != std::trunc(v) || v >= bound) return std::nullopt;
+    if (Limits::is_signed ? v < -bound : v < 0) return std::nullopt;
+    return static_cast<T>(v);
+  }
+  return std::nullopt;
 }
 
 // "null", "boolean", "integer", "number", "string", "array" or "object".

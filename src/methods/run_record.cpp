@@ -8,6 +8,7 @@
 
 #ifndef FLAX_BUILD_COMMIT
 #include "flax_build_commit.hpp"  // generated at configure time (CMakeLists.txt)
+#include "jsonio/read.hpp"
 #endif
 
 namespace flax {
@@ -144,9 +145,10 @@ class Reader {
   std::optional<int64_t> integer(const char* name) const {
     const json* value = find(name);
     if (!value) return std::nullopt;
-    if (!value->is_number()) fail(path_of(name), "an integer");
-    return value->is_number_integer() ? value->get<int64_t>()
-                                      : static_cast<int64_t>(value->get<double>());
+    // A float is accepted when it is integral and in range (3.0); 4.2e20 is not an integer.
+    const std::optional<int64_t> v = jsonio::integral<int64_t>(*value);
+    if (!v) fail(path_of(name), "an integer of 64 bits");
+    return *v;
   }
 
   std::optional<bool> boolean(const char* name) const {

@@ -14,6 +14,7 @@
 #include "flax/pddl.hpp"
 #include "flax/scene.hpp"
 #include "scene/internal.hpp"
+#include "jsonio/read.hpp"
 
 namespace flax::scene {
 
@@ -204,7 +205,9 @@ SkillTrace load_skill_trace(const Scene& scene, const std::string& skills_file) 
     if (doc.at("format").get<std::string>() != "flax-skills") {
       scene_error(skills_file, "$.format", "expected \"flax-skills\"");
     }
-    trace.seed = doc.at("seed").get<uint64_t>();
+    const std::optional<uint64_t> seed = jsonio::integral<uint64_t>(doc.at("seed"));
+    if (!seed) scene_error(skills_file, "$.seed", "expected a non-negative integer");
+    trace.seed = *seed;
     Abstraction a = abstract_scene(scene, trace.seed);
     std::map<std::string, Vec2> at;
     for (const Position& p : a.positions) at[p.name] = p.at;

@@ -22,6 +22,7 @@
 #include "flax/pddl.hpp"
 #include "flax/search.hpp"
 #include "flax/solve.hpp"
+#include "jsonio/read.hpp"
 
 namespace flax::training {
 namespace {
@@ -66,7 +67,7 @@ std::optional<CacheEntry> read_cache_entry(const fs::path& path, const LabelOpti
   if (!in) return std::nullopt;
   try {
     const nlohmann::json entry = nlohmann::json::parse(in);
-    if (entry.at("version").get<int>() != kCacheVersion) return std::nullopt;
+    if (jsonio::integral<int>(entry.at("version")) != kCacheVersion) return std::nullopt;
     if (entry.at("engine").get<std::string>() != options.engine) return std::nullopt;
     const std::string status = entry.at("status").get<std::string>();
     CacheEntry out;

@@ -86,5 +86,25 @@ TEST(JsonIo, NodeNamesThePathOfAWrongValue) {
   EXPECT_FALSE(root["list"].has("u"));
 }
 
+TEST(JsonIo, IntegralConvertsOnlyWhatFits) {
+  const auto j = [](const char* text) { return nlohmann::json::parse(text); };
+  EXPECT_EQ(integral<int64_t>(j("42")), 42);
+  EXPECT_EQ(integral<int64_t>(j("-7")), -7);
+  EXPECT_EQ(integral<int64_t>(j("3.0")), 3);
+  EXPECT_EQ(integral<int64_t>(j("1e3")), 1000);
+  EXPECT_EQ(integral<int64_t>(j("4.20059e+20")), std::nullopt);  // the fuzzer's input
+  EXPECT_EQ(integral<int64_t>(j("9223372036854775808.0")), std::nullopt);  // 2^63
+  EXPECT_EQ(integral<int64_t>(j("-9223372036854775808.0")), INT64_MIN);
+  EXPECT_EQ(integral<int64_t>(j("18446744073709551615")), std::nullopt);
+  EXPECT_EQ(integral<int64_t>(j("2.5")), std::nullopt);
+  EXPECT_EQ(integral<int>(j("3000000000")), std::nullopt);
+  EXPECT_EQ(integral<int>(j("-2147483648")), INT32_MIN);
+  EXPECT_EQ(integral<uint64_t>(j("-1")), std::nullopt);
+  EXPECT_EQ(integral<uint64_t>(j("18446744073709551615")), UINT64_MAX);
+  EXPECT_EQ(integral<uint64_t>(j("1.8446744073709552e19")), std::nullopt);  // 2^64
+  EXPECT_EQ(integral<int>(j("\"5\"")), std::nullopt);
+  EXPECT_EQ(integral<int>(j("null")), std::nullopt);
+}
+
 }  // namespace
 }  // namespace flax::jsonio
