@@ -50,17 +50,14 @@ class CliTest : public ::testing::Test {
 
   // `flax ARGS` with standard input from `stdin_file`.
   Result flax(const std::string& args, const std::string& stdin_file = "/dev/null") {
-    // In a subshell, so that `args` may go on with shell commands ("... & pid=$!; ...") whose
-    // output is captured too.
-    std::string command = "(";
-    command += quote(FLAX_BINARY) + " " + args + ") <" + quote(stdin_file) + " >" +
-               quote(path("out")) + " 2>" + quote(path("err"));
-    const int status = std::system(command.c_str());
-    Result run;
-    run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.out = slurp(path("out"));
-    run.err = slurp(path("err"));
-    return run;
+    return run(quote(FLAX_BINARY) + " " + args, stdin_file);
+  }
+  // `flax ARGS` run from `folder` (so that messages name files relative to it), under
+  // `timeout SECONDS` when seconds > 0, which turns a hang into exit 124 instead of a stuck test.
+  Result flax_in(const std::string& folder, const std::string& args, int timeout_seconds = 0) {
+    std::string command = "cd " + quote(folder) + " && ";
+    if (timeout_seconds > 0) command += "timeout " + std::to_string(timeout_seconds) + " ";
+    return run(command + quote(FLAX_BINARY) + " " + args, "/dev/null");
   }
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
@@ -70,6 +67,20 @@ class CliTest : public ::testing::Test {
   }
 
   std::filesystem::path dir_;
+
+ private:
+  // In a subshell, so that `command` may go on with shell commands ("... & pid=$!; ...") whose
+  // output is captured too. `code` is -1 when the shell did not exit normally.
+  Result run(const std::string& command, const std::string& stdin_file) {
+    const std::string line = "(" + command + ") <" + quote(stdin_file) + " >" +
+                             quote(path("out")) + " 2>" + quote(path("err"));
+    const int status = std::system(line.c_str());
+    Result result;
+    result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = slurp(path("out"));
+    result.err = slurp(path("err"));
+    return result;
+  }
 };
 
 inline int count_lines(const std::string& text) {

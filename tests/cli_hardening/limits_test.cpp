@@ -23,20 +23,10 @@ class Limits : public CliTest {
   // `flax plan` from the source tree, timed around the whole process.
   Result plan(const std::string& options, double* wall_seconds) {
     const auto start = std::chrono::steady_clock::now();
-    Result run = flax_in_source(std::string("plan") + kTask + " --method pure --quiet " + options);
+    Result run =
+        flax_in(FLAX_SOURCE_DIR, std::string("plan") + kTask + " --method pure --quiet " + options);
     *wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return run;
-  }
-  Result flax_in_source(const std::string& args) {
-    std::string command = "cd " + quote(FLAX_SOURCE_DIR) + " && " + quote(FLAX_BINARY) + " " +
-                          args + " </dev/null >" + quote(path("out")) + " 2>" +
-                          quote(path("err"));
-    const int status = std::system(command.c_str());
-    Result run;
-    run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.out = slurp(path("out"));
-    run.err = slurp(path("err"));
     return run;
   }
 };

@@ -91,18 +91,12 @@ TEST_F(Catalogue, EveryInputEndsWithItsCodeAndMessage) {
     EXPECT_NE(c.code, 0) << "the catalogue lists only inputs that must fail";
     std::string args = replace_all(c.args, "{file}", "tests/data/malformed/" + c.file);
     args = replace_all(args, "{tmp}", dir_.string());
-    // From the source tree, so the message names the file as the table does; `timeout` turns a
-    // hang into a failure (exit 124) instead of a stuck test.
-    std::string command = "cd " + quote(FLAX_SOURCE_DIR) + " && timeout 60 " +
-                          quote(FLAX_BINARY) + " " + args + " </dev/null >" +
-                          quote(path("out")) + " 2>" + quote(path("err"));
-    const int status = std::system(command.c_str());
-    ASSERT_TRUE(WIFEXITED(status)) << command;
-    const int code = WEXITSTATUS(status);
-    const std::string err = slurp(path("err"));
-    const std::string out = slurp(path("out"));
-    EXPECT_EQ(code, c.code) << command << "\nstderr: " << err;
-    EXPECT_EQ(c.stream == "out" ? first_line(out) : last_line(err), c.message) << command;
+    // From the source tree, so that the message names the file as the table does.
+    const Result run = flax_in(FLAX_SOURCE_DIR, args, 60);
+    ASSERT_NE(run.code, -1) << args;
+    EXPECT_EQ(run.code, c.code) << args << "\nstderr: " << run.err;
+    EXPECT_EQ(c.stream == "out" ? first_line(run.out) : last_line(run.err), c.message) << args;
+    const std::string& err = run.err;
     EXPECT_EQ(err.find("Sanitizer"), std::string::npos) << err;
     EXPECT_EQ(err.find("runtime error"), std::string::npos) << err;
   }
