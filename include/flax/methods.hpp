@@ -86,10 +86,11 @@ struct MethodOptions {
   // later stages dominate), and the one full exploration can eat a short step-1 slice
   // (docs/methods.md).
   bool reuse_grounding = false;
-  // Before the engine, on every pruned subtask: a blind exhaustive search this small
-  // (flax/solve.hpp), so that an unsolvable subtask with a small state space is refused in
-  // milliseconds instead of costing its whole slice. nodes = 0 turns it off.
-  ExhaustiveCheck exhaustive_check{.nodes = 50000, .share = 0.1};
+  // Before the engine, on every pruned subtask: a projection proof, then a blind exhaustive
+  // search this small (flax/solve.hpp), so that an unsolvable subtask is refused in milliseconds
+  // instead of costing its whole slice. nodes = 0 turns both off, projection_states = 0 the
+  // projection proof.
+  ExhaustiveCheck exhaustive_check{.nodes = 50000, .share = 0.1, .projection_states = 30000};
   // How every attempt grounds its task (flax/solve.hpp): by default the full task, unless its
   // exploration finds more than auto_full_below action instances.
   GroundingPolicy grounding{.mode = GroundingMode::kAuto};

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,7 @@ inline constexpr const char* kDefaultEngine = "bfws";
 
 struct SearchOptions {
   std::string engine = kDefaultEngine;
-  Deadline deadline;
+  Deadline deadline{};
   int64_t memory_limit_mb = 0;   // 0: no limit
   int64_t node_limit = 0;        // max expansions; 0: no limit
 };
@@ -64,6 +65,22 @@ struct SearchResult {
 // Named run_search, not search: flax::search is the namespace of src/search (heuristic.hpp),
 // and C++ forbids a function and a namespace of the same name in one scope.
 SearchResult run_search(const GroundTask& task, const SearchOptions& options);
+
+// A cheap proof that `task` has no plan (docs/methods.md, "No wasted slices"). For each goal
+// variable in turn (skipping those already in an earlier pattern), the projection onto it and
+// the variables that most often condition its changes (within `max_states` abstract states),
+// with transitions ruled out by proven mutexes. Such a projection keeps every path of the task,
+// so an initial state that reaches no abstract goal state proves the task unsolvable: in
+// Sokoban-like tasks, a goal box that cannot be pushed to its goal cell even with every other
+// box gone. Returns the proof's description, or nothing (no proof found; the deadline passed;
+// more than `max_operators` operators, where the projections would cost too much).
+struct ProjectionProofLimits {
+  int64_t max_states = 0;  // 0: no proof attempted
+  int64_t max_operators = 0;
+  Deadline deadline{};
+};
+std::optional<std::string> projection_unsolvability_proof(const GroundTask& task,
+                                                          const ProjectionProofLimits& limits);
 
 // Peak resident memory of this process (VmHWM), in KiB; 0 where /proc is unavailable.
 int64_t process_peak_memory_kb();

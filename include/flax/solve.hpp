@@ -50,9 +50,18 @@ struct SolveResult {
 // unsolvable in milliseconds where the engine's heuristic (h^FF, landmarks) would wander the
 // same small state space for its whole slice; a plan it finds is optimal and kept. Anything else
 // (the node or time cap) hands the task to the engine, having cost at most the cap.
+//
+// Before the blind search, when `projection_states` > 0: projection_unsolvability_proof()
+// (flax/search.hpp) with that many abstract states per projection, on tasks of at most
+// `projection_max_operators` operators, within `projection_share` of the time left. It proves
+// in milliseconds what blind search cannot exhaust, e.g. a pruned Sokoban grid where a goal box
+// can no longer reach its cell.
 struct ExhaustiveCheck {
   int64_t nodes = 0;     // 0: no check
   double share = 0.1;    // of the deadline's time left, when the deadline is finite
+  int64_t projection_states = 0;  // 0: no projection proof
+  int64_t projection_max_operators = 200000;
+  double projection_share = 0.01;
 };
 
 // `options.deadline` bounds grounding and search together.

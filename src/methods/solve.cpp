@@ -96,6 +96,25 @@ void add_search_stats(const SearchStats& round, SearchStats& total) {
 SearchResult search_task(const GroundTask& task, const SearchOptions& options,
                          const ExhaustiveCheck& check, SolveResult& result) {
   if (check.nodes <= 0) return run_search(task, options);
+  if (check.projection_states > 0) {
+    const auto started = Clock::now();
+    const auto proof = projection_unsolvability_proof(
+        task, {.max_states = check.projection_states,
+               .max_operators = check.projection_max_operators,
+               .deadline = options.deadline.unlimited()
+                               ? options.deadline
+                               : options.deadline.sooner(options.deadline.remaining_seconds() *
+                                                         check.projection_share)});
+    if (proof) {
+      result.decided_by_check = true;
+      result.detail = "projection check: " + *proof;
+      SearchResult proved;
+      proved.status = SearchStatus::kUnsolvable;
+      proved.stats.seconds = seconds_since(started);
+      proved.stats.peak_memory_kb = process_peak_memory_kb();
+      return proved;
+    }
+  }
   SearchResult checked = exhaustive_check(task, options, check);
   if (checked.status == SearchStatus::kSolved || checked.status == SearchStatus::kUnsolvable) {
     result.decided_by_check = true;

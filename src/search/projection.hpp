@@ -5,12 +5,19 @@
 // - select_pattern(): the goal variables first (in variable order, each only while the number
 //   of abstract states stays within `max_states`), then greedily the variable that is a
 //   precondition of the most operators changing a pattern variable (ties: smaller domain, then
-//   smaller id), again only within the budget. Sorted by variable.
+//   smaller id), again only within the budget. Sorted by variable. The overload with `seeds`
+//   starts from those variables instead of the goal's.
 // - An abstract operator is the restriction of task operators to the pattern; operators with
 //   the same restricted preconditions and effects share one, and those that change no pattern
 //   variable have none. Under a cost function c (per task operator) an abstract operator costs
 //   the least c of its task operators, so every abstract distance is at most the cost of any
 //   concrete plan under c: admissible for every non-negative c.
+// - With `use_mutexes`, an abstract operator has no transition from an abstract state that holds
+//   a fact proven mutex (GroundTask::mutex_groups) with one of its task operator's preconditions
+//   outside the pattern: no reachable state maps there and applies the operator. Operators that
+//   differ in those facts get separate abstract operators. Still admissible on every reachable
+//   state; sharper where a pattern variable says what another variable's precondition needs (a
+//   box on the cell a move needs empty).
 // - goal_distances(c): the distance of every abstract state under c (kNoPath when no abstract
 //   goal is reachable, which proves every concrete state mapped there a dead end).
 #pragma once
@@ -20,6 +27,7 @@
 #include <span>
 #include <vector>
 
+#include "flax/deadline.hpp"
 #include "flax/ground_task.hpp"
 #include "search/heuristic.hpp"
 
@@ -28,10 +36,19 @@ namespace flax::search {
 inline constexpr int64_t kNoPath = std::numeric_limits<int64_t>::max();
 
 std::vector<int32_t> select_pattern(const GroundTask& task, int64_t max_states);
+// The same greedy choice started from the variables of `seeds` instead of the goal's, and with
+// `multi_valued_only` adding no variable of two values.
+std::vector<int32_t> select_pattern(const GroundTask& task, int64_t max_states,
+                                    std::span<const FactPair> seeds, bool multi_valued_only);
 
 class Projection {
  public:
-  Projection(const GroundTask& task, std::vector<int32_t> pattern);
+  // Building stops early once `deadline` has passed (polled every few thousand transitions);
+  // interrupted() then says so, and the projection must not be used.
+  Projection(const GroundTask& task, std::vector<int32_t> pattern, bool use_mutexes = false,
+             const Deadline& deadline = Deadline());
+
+  bool interrupted() const { return interrupted_; }
 
   const std::vector<int32_t>& pattern() const { return pattern_; }
   int64_t num_states() const { return num_states_; }
@@ -54,6 +71,7 @@ class Projection {
   void abstract_costs(std::span<const int64_t> op_costs, std::vector<int64_t>& out) const;
 
   std::vector<int32_t> pattern_;
+  bool interrupted_ = false;
   std::vector<int64_t> multiplier_;
   int64_t num_states_ = 1;
   std::vector<char> is_goal_;
