@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <functional>
 #include <map>
-#include <tuple>
 #include <utility>
 
 namespace flax::search {
@@ -88,34 +87,9 @@ void for_each_state(const std::vector<int32_t>& fixed, const std::vector<int32_t
   }
 }
 
-// Per fact outside the pattern (by variable, then value): the pattern facts (position, value)
-// proven mutex with it.
-std::map<std::pair<int32_t, int32_t>, Facts> mutex_partners(const GroundTask& task,
-                                                           const std::vector<int32_t>& position) {
-  std::map<std::pair<int32_t, int32_t>, Facts> partners;
-  for (const std::vector<FactPair>& group : task.mutex_groups) {
-    Facts inside;
-    for (const FactPair& f : group) {
-      if (position[f.var] >= 0) inside.emplace_back(position[f.var], f.value);
-    }
-    if (inside.empty()) continue;
-    for (const FactPair& f : group) {
-      if (position[f.var] >= 0) continue;
-      Facts& list = partners[{f.var, f.value}];
-      list.insert(list.end(), inside.begin(), inside.end());
-    }
-  }
-  for (auto& [fact, list] : partners) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
-  return partners;
-}
-
 }  // namespace
 
-Projection::Projection(const GroundTask& task, std::vector<int32_t> pattern, bool use_mutexes,
-                       const Deadline& deadline)
+Projection::Projection(const GroundTask& task, std::vector<int32_t> pattern)
     : pattern_(std::move(pattern)) {
   const size_t k = pattern_.size();
   std::vector<int32_t> position(task.num_variables(), -1);
@@ -128,27 +102,15 @@ Projection::Projection(const GroundTask& task, std::vector<int32_t> pattern, boo
     num_states_ *= domain[i];
   }
 
-  // Abstract operators, keyed by restricted preconditions, effects (effects that restate a
-  // precondition are no change and dropped) and, with use_mutexes, the pattern facts that rule
-  // the operator out.
-  const auto partners = use_mutexes ? mutex_partners(task, position)
-                                    : std::map<std::pair<int32_t, int32_t>, Facts>{};
-  std::map<std::tuple<Facts, Facts, Facts>, std::vector<int32_t>> merged;
+  // Abstract operators, keyed by restricted preconditions and effects (effects that restate a
+  // precondition are no change and dropped).
+  std::map<std::pair<Facts, Facts>, std::vector<int32_t>> merged;
   for (int32_t o = 0; o < task.num_operators(); ++o) {
     const GroundOperator& op = task.operators[o];
-    Facts pre, eff, ruled_out;
+    Facts pre, eff;
     for (const FactPair& p : op.preconditions) {
-      if (position[p.var] >= 0) {
-        pre.emplace_back(position[p.var], p.value);
-      } else if (!partners.empty()) {
-        const auto it = partners.find({p.var, p.value});
-        if (it != partners.end()) {
-          ruled_out.insert(ruled_out.end(), it->second.begin(), it->second.end());
-        }
-      }
+      if (position[p.var] >= 0) pre.emplace_back(position[p.var], p.value);
     }
-    std::sort(ruled_out.begin(), ruled_out.end());
-    ruled_out.erase(std::unique(ruled_out.begin(), ruled_out.end()), ruled_out.end());
     for (const FactPair& e : op.effects) {
       const int32_t pos = position[e.var];
       if (pos < 0) continue;
@@ -157,12 +119,12 @@ Projection::Projection(const GroundTask& task, std::vector<int32_t> pattern, boo
       if (!restated) eff.emplace_back(pos, e.value);
     }
     if (eff.empty()) continue;
-    merged[{std::move(pre), std::move(eff), std::move(ruled_out)}].push_back(o);
+    merged[{std::move(pre), std::move(eff)}].push_back(o);
   }
 
   // Transitions: counted, then filled.
   edge_begin_.assign(static_cast<size_t>(num_states_) + 1, 0);
-  std::vector<std::tuple<Facts, Facts, Facts>> keys;
+  std::vector<std::pair<Facts, Facts>> keys;
   ops_begin_.push_back(0);
   for (auto& [key, ops] : merged) {
     keys.push_back(key);
@@ -170,19 +132,13 @@ Projection::Projection(const GroundTask& task, std::vector<int32_t> pattern, boo
     ops_begin_.push_back(static_cast<int32_t>(ground_ops_.size()));
   }
   std::vector<int32_t> fixed(k);
-  int64_t polls = 0;
   auto transitions = [&](const std::function<void(int64_t, int64_t, int32_t)>& visit) {
-    for (size_t a = 0; a < keys.size() && !interrupted_; ++a) {
-      const Facts& pre = std::get<0>(keys[a]);
-      const Facts& eff = std::get<1>(keys[a]);
-      const Facts& ruled_out = std::get<2>(keys[a]);
+    for (size_t a = 0; a < keys.size(); ++a) {
+      const Facts& pre = keys[a].first;
+      const Facts& eff = keys[a].second;
       std::fill(fixed.begin(), fixed.end(), -1);
       for (const auto& [pos, value] : pre) fixed[pos] = value;
       for_each_state(fixed, domain, multiplier_, [&](int64_t source) {
-        if ((++polls & 4095) == 0 && !interrupted_ && deadline.expired()) interrupted_ = true;
-        for (const auto& [pos, value] : ruled_out) {
-          if ((source / multiplier_[pos]) % domain[pos] == value) return;
-        }
         int64_t target = source;
         for (const auto& [pos, value] : eff) {
           const int64_t old = (source / multiplier_[pos]) % domain[pos];
@@ -193,7 +149,6 @@ Projection::Projection(const GroundTask& task, std::vector<int32_t> pattern, boo
     }
   };
   transitions([&](int64_t source, int64_t, int32_t) { ++edge_begin_[source + 1]; });
-  if (interrupted_) return;
   for (int64_t s = 0; s < num_states_; ++s) edge_begin_[s + 1] += edge_begin_[s];
   edge_target_.resize(static_cast<size_t>(edge_begin_[num_states_]));
   edge_op_.resize(edge_target_.size());

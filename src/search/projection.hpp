@@ -5,19 +5,12 @@
 // - select_pattern(): the goal variables first (in variable order, each only while the number
 //   of abstract states stays within `max_states`), then greedily the variable that is a
 //   precondition of the most operators changing a pattern variable (ties: smaller domain, then
-//   smaller id), again only within the budget. Sorted by variable. The overload with `seeds`
-//   starts from those variables instead of the goal's.
+//   smaller id), again only within the budget. Sorted by variable.
 // - An abstract operator is the restriction of task operators to the pattern; operators with
 //   the same restricted preconditions and effects share one, and those that change no pattern
 //   variable have none. Under a cost function c (per task operator) an abstract operator costs
 //   the least c of its task operators, so every abstract distance is at most the cost of any
 //   concrete plan under c: admissible for every non-negative c.
-// - With `use_mutexes`, an abstract operator has no transition from an abstract state that holds
-//   a fact proven mutex (GroundTask::mutex_groups) with one of its task operator's preconditions
-//   outside the pattern: no reachable state maps there and applies the operator. Operators that
-//   differ in those facts get separate abstract operators. Still admissible on every reachable
-//   state; sharper where a pattern variable says what another variable's precondition needs (a
-//   box on the cell a move needs empty).
 // - goal_distances(c): the distance of every abstract state under c (kNoPath when no abstract
 //   goal is reachable, which proves every concrete state mapped there a dead end).
 #pragma once
@@ -27,7 +20,6 @@
 #include <span>
 #include <vector>
 
-#include "flax/deadline.hpp"
 #include "flax/ground_task.hpp"
 #include "search/heuristic.hpp"
 
@@ -43,12 +35,7 @@ std::vector<int32_t> select_pattern(const GroundTask& task, int64_t max_states,
 
 class Projection {
  public:
-  // Building stops early once `deadline` has passed (polled every few thousand transitions);
-  // interrupted() then says so, and the projection must not be used.
-  Projection(const GroundTask& task, std::vector<int32_t> pattern, bool use_mutexes = false,
-             const Deadline& deadline = Deadline());
-
-  bool interrupted() const { return interrupted_; }
+  Projection(const GroundTask& task, std::vector<int32_t> pattern);
 
   const std::vector<int32_t>& pattern() const { return pattern_; }
   int64_t num_states() const { return num_states_; }
@@ -71,7 +58,6 @@ class Projection {
   void abstract_costs(std::span<const int64_t> op_costs, std::vector<int64_t>& out) const;
 
   std::vector<int32_t> pattern_;
-  bool interrupted_ = false;
   std::vector<int64_t> multiplier_;
   int64_t num_states_ = 1;
   std::vector<char> is_goal_;

@@ -59,7 +59,7 @@ TEST(ProjectionCheck, ProvesABoxThatCannotBePushedToItsGoal) {
   const GroundTask task = ground_ok(corridor(/*robot=*/2, /*box=*/1));
   const auto proof = projection_unsolvability_proof(task, limits());
   ASSERT_TRUE(proof.has_value());
-  EXPECT_NE(proof->find("no path from the initial state to the goal"), std::string::npos) << *proof;
+  EXPECT_NE(proof->find("none a goal"), std::string::npos) << *proof;
   SearchOptions blind;
   blind.engine = "astar-blind";
   EXPECT_EQ(run_search(task, blind).status, SearchStatus::kUnsolvable);
