@@ -2,7 +2,7 @@
 """Prove a MazeNamo maze unsolvable (or find that it may be solvable), by two sound checks.
 
 Usage: scripts/mazenamo-unsolvable.py MAZE.map [--flax build/release/flax] [--work DIR]
-                                      [--nodes N] [--radius K]
+                                      [--nodes N] [--radius K | --keep "R,C R,C ..."]
 
 1. Box reachability (`reach`): a monotone over-approximation that, unlike the delete relaxation
    of the PDDL task, keeps a box's position and the emptiness of its cell together. Sets grow
@@ -21,7 +21,8 @@ Usage: scripts/mazenamo-unsolvable.py MAZE.map [--flax build/release/flax] [--wo
    follow every plan of the original (more empty cells, clearer boxes and a free hand only widen
    preconditions; a push of a removed box becomes a move into its cell), so if the reduced maze is
    proven unsolvable by a complete search, so is the original. Kept are the boxes within
-   Manhattan distance K of the goal, K = 1, 2, ... (or only --radius K); each reduced maze goes to
+   Manhattan distance K of the goal, K = 1, 2, ... (or only --radius K, or exactly the boxes at
+   the cells --keep names, row,column from the map's top left); each reduced maze goes to
    `flax plan --method pure --search astar-blind --node-limit N` (blind A* prunes nothing: exit 11
    means its reachable space was exhausted without a goal). A plan of a reduced maze that names no
    removed box's cell is a plan of the original.
@@ -127,6 +128,7 @@ def main():
     ap.add_argument("--work", default=None)
     ap.add_argument("--nodes", type=int, default=5000000)
     ap.add_argument("--radius", type=int, default=None)
+    ap.add_argument("--keep", default=None, help='boxes to keep, "R,C R,C ..."')
     args = ap.parse_args()
     try:
         rows = read_map(args.map)
@@ -141,6 +143,26 @@ def main():
     os.makedirs(args.work, exist_ok=True)
     goal = [(r, c) for r, line in enumerate(rows) for c, ch in enumerate(line) if ch == "G"][0]
     boxes = {(r, c) for r, line in enumerate(rows) for c, ch in enumerate(line) if ch in "HL"}
+    if args.keep is not None:
+        try:
+            cells = {tuple(int(x) for x in item.split(",")) for item in args.keep.split()}
+        except ValueError:
+            print(f"mazenamo-unsolvable: --keep {args.keep!r}: expected R,C pairs", file=sys.stderr)
+            return 3
+        if not cells <= boxes:
+            print(f"mazenamo-unsolvable: --keep names cells without a box: {sorted(cells - boxes)}",
+                  file=sys.stderr)
+            return 3
+        rc, last, touched = run_reduced(args, rows, cells, "keep")
+        print(f"{args.map}: {len(cells)} of {len(boxes)} boxes kept: exit {rc} {' '.join(last)}")
+        if rc == 11:
+            print(f"{args.map}: unsolvable (the maze reduced to the kept boxes is)")
+            return 0
+        if rc == 0 and not (touched & (boxes - cells)):
+            print(f"{args.map}: solvable (the reduced maze's plan touches no removed box)")
+            return 1
+        print(f"{args.map}: undecided")
+        return 2
     radii = [args.radius] if args.radius is not None else range(1, 2 * len(rows))
     for k in radii:
         keep = {b for b in boxes if abs(b[0] - goal[0]) + abs(b[1] - goal[1]) <= k}
