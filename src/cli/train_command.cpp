@@ -267,8 +267,9 @@ std::function<int()> setup(CLI::App& app) {
       ->transform(Duration());
   app.add_option("--label-engine", options->label_engine,
                  "optimal engine of the labels: astar-lmcut (default, the shipped models'), "
-                 "astar-lmcut-pdb (faster on MazeNamo; docs/search.md), astar-hmax, astar-blind")
-      ->check(CLI::IsMember({"astar-lmcut", "astar-lmcut-pdb", "astar-hmax", "astar-blind"}));
+                 "astar-lmcut-pdb, astar-cegar-pdb (both faster on MazeNamo; docs/search.md), astar-hmax, "
+                 "astar-blind")
+      ->check(CLI::IsMember({"astar-lmcut", "astar-lmcut-pdb", "astar-cegar-pdb", "astar-hmax", "astar-blind"}));
   app.add_option("--label-cache", options->label_cache,
                  "label cache directory (default $XDG_CACHE_HOME/flax/labels)");
   app.add_flag("--no-label-cache", options->no_label_cache, "neither read nor write label caches");

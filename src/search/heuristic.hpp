@@ -75,6 +75,17 @@ inline constexpr int64_t kDefaultLmCutPdbStates = 1000;
 std::unique_ptr<Heuristic> make_lmcut_pdb(const GroundTask& task,
                                           CostType cost_type = CostType::kNormal,
                                           int64_t max_states = kDefaultLmCutPdbStates);
+// A* on one projection alone (a table lookup per state), on a pattern grown from
+// select_pattern(task, base_states) by counterexamples (refine_pattern() in projection.hpp)
+// within `max_states` abstract states: on MazeNamo the robot's position and direction, whether
+// its hand is empty, and whether the cells its abstract route walks through are empty.
+// Admissible and consistent for every pattern; kDeadEnd only where the projection proves it.
+inline constexpr int64_t kDefaultRefinedPdbStates = 50000;
+inline constexpr int kDefaultPdbRefinements = 20;
+std::unique_ptr<Heuristic> make_refined_pdb(
+    const GroundTask& task, CostType cost_type = CostType::kNormal,
+    int64_t base_states = kDefaultLmCutPdbStates, int64_t max_states = kDefaultRefinedPdbStates,
+    int max_refinements = kDefaultPdbRefinements);
 // LAMA's landmark count: RHW-style landmarks and orderings from the relaxed planning graph,
 // reached-landmark tracking along paths, preferred operators that achieve needed landmarks
 // (falling back to relaxed-plan operators). It counts landmarks, so reads no operator cost.

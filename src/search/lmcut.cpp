@@ -41,13 +41,14 @@ class LmCutHeuristic final : public Heuristic {
  public:
   static constexpr Value kInfinity = std::numeric_limits<Value>::max() / 4;
 
-  // pdb_states > 0: a projection within that many abstract states first (make_lmcut_pdb()).
-  LmCutHeuristic(const GroundTask& task, CostType cost_type, int64_t pdb_states) {
+  // pattern non-null: a projection on it first (make_lmcut_pdb()).
+  LmCutHeuristic(const GroundTask& task, CostType cost_type,
+                 const std::vector<int32_t>* pattern) {
     RelaxedTask relaxed = RelaxedTask::build(task, /*artificial=*/true, cost_type,
                                              RelaxedTask::Achievers::kIndexed);
-    if (pdb_states > 0) {
+    if (pattern != nullptr) {
       // The projection first, on the task's costs; LM-cut gets what its saturated costs leave.
-      first_ = std::make_unique<Projection>(task, select_pattern(task, pdb_states));
+      first_ = std::make_unique<Projection>(task, *pattern);
       std::vector<int64_t> costs(task.operators.size());
       for (size_t o = 0; o < costs.size(); ++o) costs[o] = relaxed.cost[o];
       first_distance_ = first_->goal_distances(costs);
@@ -312,7 +313,8 @@ class LmCutHeuristic final : public Heuristic {
   std::vector<int64_t> first_distance_;
 };
 
-std::unique_ptr<Heuristic> make(const GroundTask& task, CostType cost_type, int64_t pdb_states) {
+std::unique_ptr<Heuristic> make(const GroundTask& task, CostType cost_type,
+                                const std::vector<int32_t>* pattern) {
   // h^max and every cut cost are at most the sum of all operator costs.
   int64_t total = 0;
   bool fits = true;
@@ -323,19 +325,49 @@ std::unique_ptr<Heuristic> make(const GroundTask& task, CostType cost_type, int6
       break;
     }
   }
-  if (fits) return std::make_unique<LmCutHeuristic<int32_t>>(task, cost_type, pdb_states);
-  return std::make_unique<LmCutHeuristic<int64_t>>(task, cost_type, pdb_states);
+  if (fits) return std::make_unique<LmCutHeuristic<int32_t>>(task, cost_type, pattern);
+  return std::make_unique<LmCutHeuristic<int64_t>>(task, cost_type, pattern);
 }
+
+// A projection's goal distances alone: one table lookup per state.
+class ProjectionHeuristic final : public Heuristic {
+ public:
+  ProjectionHeuristic(const GroundTask& task, CostType cost_type, std::vector<int32_t> pattern)
+      : projection_(task, std::move(pattern)) {
+    std::vector<int64_t> costs(task.operators.size());
+    for (size_t o = 0; o < costs.size(); ++o) costs[o] = operator_cost(task.operators[o], cost_type);
+    distance_ = projection_.goal_distances(costs);
+  }
+  std::string name() const override { return "pdb"; }
+  int64_t evaluate(StateView state, StateId /*id*/, std::vector<int32_t>* /*preferred*/) override {
+    const int64_t h = distance_[static_cast<size_t>(projection_.abstract_state(state))];
+    return h == kNoPath ? kDeadEnd : h;
+  }
+
+ private:
+  Projection projection_;
+  std::vector<int64_t> distance_;
+};
 
 }  // namespace
 
+std::unique_ptr<Heuristic> make_refined_pdb(const GroundTask& task, CostType cost_type,
+                                            int64_t base_states, int64_t max_states,
+                                            int max_refinements) {
+  std::vector<int32_t> pattern =
+      refine_pattern(task, select_pattern(task, std::max<int64_t>(base_states, 1)),
+                     std::max<int64_t>(max_states, 1), max_refinements);
+  return std::make_unique<ProjectionHeuristic>(task, cost_type, std::move(pattern));
+}
+
 std::unique_ptr<Heuristic> make_lmcut(const GroundTask& task, CostType cost_type) {
-  return make(task, cost_type, 0);
+  return make(task, cost_type, nullptr);
 }
 
 std::unique_ptr<Heuristic> make_lmcut_pdb(const GroundTask& task, CostType cost_type,
                                           int64_t max_states) {
-  return make(task, cost_type, std::max<int64_t>(max_states, 1));
+  const std::vector<int32_t> pattern = select_pattern(task, std::max<int64_t>(max_states, 1));
+  return make(task, cost_type, &pattern);
 }
 
 }  // namespace flax::search

@@ -240,3 +240,149 @@ std::vector<int64_t> Projection::saturated_costs(const std::vector<int64_t>& dis
 }
 
 }  // namespace flax::search
+
+namespace flax::search {
+
+std::vector<int64_t> Projection::abstract_path(const std::vector<int64_t>& distances,
+                                               std::span<const int64_t> op_costs,
+                                               int64_t start) const {
+  std::vector<int64_t> path{start};
+  if (distances[static_cast<size_t>(start)] == kNoPath) return path;
+  std::vector<int64_t> cost;
+  abstract_costs(op_costs, cost);
+  std::vector<char> seen(static_cast<size_t>(num_states_), 0);
+  int64_t s = start;
+  while (!is_goal_[static_cast<size_t>(s)]) {
+    seen[static_cast<size_t>(s)] = 1;
+    int64_t next = -1;
+    for (int64_t i = edge_begin_[s]; i < edge_begin_[s + 1]; ++i) {
+      const int64_t t = distances[edge_target_[i]];
+      if (t == kNoPath || cost[edge_op_[i]] == kNoPath) continue;
+      if (cost[edge_op_[i]] + t == distances[s]) {
+        next = edge_target_[i];
+        break;
+      }
+    }
+    if (next < 0 || seen[static_cast<size_t>(next)]) break;
+    path.push_back(next);
+    s = next;
+  }
+  return path;
+}
+
+std::vector<int32_t> Projection::step_operators(const std::vector<int64_t>& distances,
+                                                std::span<const int64_t> op_costs, int64_t s,
+                                                int64_t t) const {
+  std::vector<int64_t> cost;
+  abstract_costs(op_costs, cost);
+  std::vector<int32_t> ops;
+  for (int64_t i = edge_begin_[s]; i < edge_begin_[s + 1]; ++i) {
+    if (edge_target_[i] != t || cost[edge_op_[i]] == kNoPath) continue;
+    if (cost[edge_op_[i]] + distances[t] == distances[s]) ops.push_back(edge_op_[i]);
+  }
+  return ops;
+}
+
+std::vector<int32_t> refine_pattern(const GroundTask& task, std::vector<int32_t> pattern,
+                                    int64_t max_states, int max_refinements) {
+  const int32_t vars = task.num_variables();
+  std::vector<char> in(vars, 0), skipped(vars, 0);
+  int64_t states = 1;
+  for (int32_t v : pattern) {
+    in[v] = 1;
+    states *= task.variables[v].domain_size();
+  }
+  std::vector<int64_t> costs(task.operators.size());
+  for (size_t o = 0; o < costs.size(); ++o) costs[o] = task.operators[o].cost;
+  // The variables a step's flaw names, best first: the failed preconditions of the step's task
+  // operator with fewest of them (ties: the smallest sum of their domain sizes, then the first),
+  // smaller domains first. On MazeNamo an abstract move merges a move (the cell ahead must be
+  // empty) with the pushes of every obstacle (which must be there): the binary emptiness wins.
+  auto flaw_variables = [&](std::span<const int32_t> ops, const std::vector<int32_t>& values,
+                            int32_t* best_op) {
+    std::vector<int32_t> best;
+    int64_t best_size = 0;
+    for (int32_t o : ops) {
+      std::vector<int32_t> failed;
+      int64_t size = 0;
+      for (const FactPair& p : task.operators[o].preconditions) {
+        if (values[p.var] != p.value) {
+          failed.push_back(p.var);
+          size += task.variables[p.var].domain_size();
+        }
+      }
+      if (best.empty() || failed.size() < best.size() ||
+          (failed.size() == best.size() && size < best_size)) {
+        best = std::move(failed);
+        best_size = size;
+        *best_op = o;
+      }
+      if (best.empty()) break;
+    }
+    std::stable_sort(best.begin(), best.end(), [&](int32_t a, int32_t b) {
+      return task.variables[a].domain_size() < task.variables[b].domain_size();
+    });
+    return best;
+  };
+  for (int round = 0; round < max_refinements; ++round) {
+    std::sort(pattern.begin(), pattern.end());
+    const Projection projection(task, pattern);
+    const std::vector<int64_t> distances = projection.goal_distances(costs);
+    const int64_t start = projection.abstract_state(task.initial_state);
+    if (distances[static_cast<size_t>(start)] == kNoPath) break;
+    const std::vector<int64_t> path = projection.abstract_path(distances, costs, start);
+    std::vector<int32_t> values = task.initial_state;
+    std::vector<int32_t> candidates;
+    for (size_t step = 0; step + 1 < path.size(); ++step) {
+      // Every task operator of every optimal abstract operator of this step, in order.
+      std::vector<int32_t> ops;
+      for (int32_t a : projection.step_operators(distances, costs, path[step], path[step + 1])) {
+        const std::span<const int32_t> task_ops = projection.task_operators(a);
+        ops.insert(ops.end(), task_ops.begin(), task_ops.end());
+      }
+      if (ops.empty()) break;
+      int32_t applicable = -1;
+      for (int32_t o : ops) {
+        bool ok = true;
+        for (const FactPair& p : task.operators[o].preconditions) ok = ok && values[p.var] == p.value;
+        if (ok) {
+          applicable = o;
+          break;
+        }
+      }
+      if (applicable < 0) {
+        // A flaw: note its variables, then go on as if the operator with fewest failed
+        // preconditions had applied, to find the flaws further on (a flaw whose variables
+        // are all too large for the budget does not end the refinement).
+        int32_t forced = -1;
+        const std::vector<int32_t> flaw = flaw_variables(ops, values, &forced);
+        candidates.insert(candidates.end(), flaw.begin(), flaw.end());
+        applicable = forced;
+      }
+      for (const FactPair& e : task.operators[applicable].effects) values[e.var] = e.value;
+    }
+    {
+      for (const FactPair& g : task.goal) {
+        if (values[g.var] != g.value) candidates.push_back(g.var);
+      }
+    }
+    int32_t chosen = -1;
+    for (int32_t v : candidates) {
+      if (in[v] || skipped[v]) continue;
+      if (states * task.variables[v].domain_size() > max_states) {
+        skipped[v] = 1;
+        continue;
+      }
+      chosen = v;
+      break;
+    }
+    if (chosen < 0) break;
+    in[chosen] = 1;
+    states *= task.variables[chosen].domain_size();
+    pattern.push_back(chosen);
+  }
+  std::sort(pattern.begin(), pattern.end());
+  return pattern;
+}
+
+}  // namespace flax::search

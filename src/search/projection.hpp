@@ -29,6 +29,21 @@ inline constexpr int64_t kNoPath = std::numeric_limits<int64_t>::max();
 
 std::vector<int32_t> select_pattern(const GroundTask& task, int64_t max_states);
 
+// Counterexample-guided growth of `pattern` (Rovner, Sievers and Helmert's CEGAR idea for
+// patterns, on one pattern): take an optimal abstract plan from the initial state under the
+// task's costs, replay it on the concrete initial state, and at the first abstract step that no
+// task operator of it can take (a precondition outside the pattern fails: on MazeNamo a cell the
+// robot walks through is not empty) add that precondition's variable; when the plan runs
+// through but a goal fact outside the pattern fails, add its variable. Repeats until the
+// abstract plan is a concrete one, no abstract plan exists, or the next variable would take the
+// pattern past `max_states` abstract states (the flaw's other variables are tried first), or
+// after `max_refinements` projections. Deterministic: the
+// abstract plan follows the first optimal edge (abstract operator order) at each state, and
+// among a step's task operators the flaw is read from the one with fewest failed
+// preconditions (the first such). Sorted by variable.
+std::vector<int32_t> refine_pattern(const GroundTask& task, std::vector<int32_t> pattern,
+                                    int64_t max_states, int max_refinements);
+
 class Projection {
  public:
   Projection(const GroundTask& task, std::vector<int32_t> pattern);
@@ -42,6 +57,22 @@ class Projection {
   }
   // Task operators that have an abstract operator (that change some pattern variable).
   const std::vector<int32_t>& relevant_operators() const { return ground_ops_; }
+  int32_t num_abstract_operators() const { return static_cast<int32_t>(ops_begin_.size()) - 1; }
+  // The task operators of abstract operator a, in id order.
+  std::span<const int32_t> task_operators(int32_t a) const {
+    return {ground_ops_.data() + ops_begin_[a], ground_ops_.data() + ops_begin_[a + 1]};
+  }
+  // An optimal abstract path from abstract state `start` (its states, start first), given the
+  // distances of goal_distances(op_costs): at each state the target of the first edge whose
+  // cost plus the target's distance is the state's distance. Just {start} when start is a goal
+  // or has no path; stops if it would revisit a state (zero-cost cycles).
+  std::vector<int64_t> abstract_path(const std::vector<int64_t>& distances,
+                                     std::span<const int64_t> op_costs, int64_t start) const;
+  // The abstract operators of the edges s -> t whose cost plus t's distance is s's distance.
+  std::vector<int32_t> step_operators(const std::vector<int64_t>& distances,
+                                      std::span<const int64_t> op_costs, int64_t s,
+                                      int64_t t) const;
+  bool is_goal_state(int64_t s) const { return is_goal_[static_cast<size_t>(s)] != 0; }
 
   std::vector<int64_t> goal_distances(std::span<const int64_t> op_costs) const;
   // Per task operator: the least cost that keeps every finite distance of `distances` (from

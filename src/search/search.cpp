@@ -75,6 +75,12 @@ const std::vector<std::pair<std::string, Engine>>& engines() {
            return search::make_lmcut_pdb(task, c);
          }, t, l);
        }},
+      {"astar-cegar-pdb",
+       [](const GroundTask& t, const Limits& l) {
+         return astar_with([](const GroundTask& task, search::CostType c) {
+           return search::make_refined_pdb(task, c);
+         }, t, l);
+       }},
       {"astar-blind",
        [](const GroundTask& t, const Limits& l) { return astar_with(search::make_blind, t, l); }},
       {"astar-hmax",

@@ -4,7 +4,9 @@
 
 #include <random>
 
+#include "search/engines.hpp"
 #include "search/heuristic.hpp"
+#include "search/projection.hpp"
 #include "search_heuristics/task_builders.hpp"
 
 namespace flax::search {
@@ -157,6 +159,119 @@ TEST(LmCutPdb, AdmissibleOnRandomTasks) {
   }
   EXPECT_GT(dead_ends, 0);
   EXPECT_GT(at_least_lmcut, checked / 2) << at_least_lmcut << " of " << checked;
+}
+
+
+// The counterexample-refined pattern on the key-and-door task of LmCut.KeyAndDoor: the goal
+// variable alone walks through the closed door; the replay fails there, so the door joins; the
+// abstract plan then opens it without the key, so the key joins; that plan is a concrete one.
+TEST(RefinedPdb, KeyAndDoorGrowsTheDoorThenTheKey) {
+  GroundTask task = make_task({3, 2, 2});
+  add_op(task, {{0, 0}, {1, 0}}, {{1, 1}});
+  add_op(task, {{0, 0}}, {{0, 1}});
+  add_op(task, {{0, 1}}, {{0, 0}});
+  add_op(task, {{0, 1}, {1, 1}, {2, 0}}, {{2, 1}});
+  add_op(task, {{0, 1}, {2, 1}}, {{0, 2}});
+  add_op(task, {{0, 2}}, {{0, 1}});
+  task.goal = {{0, 2}};
+  task.initial_state = {0, 0, 0};
+  ASSERT_EQ(select_pattern(task, 3), (std::vector<int32_t>{0}));
+  EXPECT_EQ(refine_pattern(task, {0}, 3, 20), (std::vector<int32_t>{0}));
+  EXPECT_EQ(refine_pattern(task, {0}, 6, 20), (std::vector<int32_t>{0, 2}));
+  EXPECT_EQ(refine_pattern(task, {0}, 12, 20), (std::vector<int32_t>{0, 1, 2}));
+  EXPECT_EQ(refine_pattern(task, {0}, 12, 1), (std::vector<int32_t>{0, 2}));
+  // Initial values: 2 (walk), 3 (walk, open), 4 = h* (fetch the key too).
+  EXPECT_EQ(make_refined_pdb(task, CostType::kNormal, 3, 3)->evaluate(task.initial_state, 0, nullptr), 2);
+  EXPECT_EQ(make_refined_pdb(task, CostType::kNormal, 3, 6)->evaluate(task.initial_state, 0, nullptr), 3);
+  EXPECT_EQ(make_refined_pdb(task, CostType::kNormal, 3, 12)->evaluate(task.initial_state, 0, nullptr), 4);
+  EXPECT_EQ(optimal_cost(task, task.initial_state), 4);
+}
+
+// The projection on a refined pattern is admissible and consistent on random tasks, 0 on goals,
+// a dead end only where no goal is reachable, and at least the value of the projection on the
+// pattern it grew from (a superset of variables never loses information).
+TEST(RefinedPdb, AdmissibleAndConsistentOnRandomTasks) {
+  std::mt19937 rng(4242);
+  int checked = 0, dead_ends = 0, grown = 0, stronger = 0;
+  for (int round = 0; round < 150; ++round) {
+    const bool unit = round % 2 == 0;
+    GroundTask task = random_task(rng, 3 + round % 4, 6 + round % 9, unit);
+    for (int64_t base : {1, 4}) {
+      for (int64_t budget : {1, 8, 50000}) {
+        const std::vector<int32_t> start = select_pattern(task, base);
+        const std::vector<int32_t> refined = refine_pattern(task, start, budget, 20);
+        ASSERT_TRUE(std::includes(refined.begin(), refined.end(), start.begin(), start.end()));
+        ASSERT_TRUE(std::is_sorted(refined.begin(), refined.end()));
+        int64_t states = 1;
+        for (int32_t v : refined) states *= task.variables[v].domain_size();
+        if (refined.size() > start.size()) {
+          ++grown;
+          EXPECT_LE(states, budget);
+        }
+        const Projection base_projection(task, start);
+        std::vector<int64_t> costs;
+        for (const GroundOperator& op : task.operators) costs.push_back(op.cost);
+        const std::vector<int64_t> base_distance = base_projection.goal_distances(costs);
+        auto h = make_refined_pdb(task, CostType::kNormal, base, budget);
+        for (const State& s : reachable_states(task)) {
+          const int64_t value = h->evaluate(s, 0, nullptr);
+          const int64_t star = optimal_cost(task, s);
+          ++checked;
+          if (value == kDeadEnd) {
+            EXPECT_EQ(star, kUnreachable) << "round " << round << ": dead end on a solvable state";
+            ++dead_ends;
+            continue;
+          }
+          ASSERT_GE(value, 0);
+          const int64_t weaker = base_distance[base_projection.abstract_state(s)];
+          ASSERT_NE(weaker, kNoPath) << "the base projection proves a dead end the refined one misses";
+          EXPECT_GE(value, weaker);
+          if (value > weaker) ++stronger;
+          if (is_goal(task, s)) {
+            EXPECT_EQ(value, 0);
+          }
+          if (star != kUnreachable) {
+            EXPECT_LE(value, star) << "round " << round << " budget " << budget << ": inadmissible";
+          }
+          for (const GroundOperator& op : task.operators) {
+            if (!applicable(op, s)) continue;
+            const int64_t next = h->evaluate(apply_op(op, s), 0, nullptr);
+            if (next == kDeadEnd) continue;
+            EXPECT_LE(value, op.cost + next) << "round " << round << ": inconsistent";
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(dead_ends, 0);
+  EXPECT_GT(grown, 50) << "the refinement should grow many patterns";
+  EXPECT_GT(stronger, 0);
+  EXPECT_GT(checked, 1000);
+}
+
+// A* with the refined projection finds plans of the same (optimal) cost as A* with LM-cut and as
+// the explicit-state oracle, on random solvable tasks.
+TEST(RefinedPdb, AStarCostEqualsLmCutOnRandomTasks) {
+  std::mt19937 rng(99);
+  int solved = 0;
+  for (int round = 0; round < 200; ++round) {
+    GroundTask task = random_task(rng, 3 + round % 5, 6 + round % 11, round % 3 == 0);
+    const int64_t star = optimal_cost(task, task.initial_state);
+    auto lmcut = make_lmcut(task);
+    auto pdb = make_refined_pdb(task);
+    const SearchResult a = astar_search(task, *lmcut, Limits{});
+    const SearchResult b = astar_search(task, *pdb, Limits{});
+    if (star == kUnreachable) {
+      EXPECT_NE(b.status, SearchStatus::kSolved) << "round " << round;
+      continue;
+    }
+    ASSERT_EQ(a.status, SearchStatus::kSolved) << "round " << round;
+    ASSERT_EQ(b.status, SearchStatus::kSolved) << "round " << round;
+    EXPECT_EQ(a.plan_cost, star) << "round " << round;
+    EXPECT_EQ(b.plan_cost, star) << "round " << round;
+    ++solved;
+  }
+  EXPECT_GT(solved, 100);
 }
 
 }  // namespace
