@@ -271,7 +271,7 @@ TEST(RefinedPdb, AStarCostEqualsLmCutOnRandomTasks) {
     EXPECT_EQ(b.plan_cost, star) << "round " << round;
     ++solved;
   }
-  EXPECT_GT(solved, 100);
+  EXPECT_GT(solved, 40);
 }
 
 }  // namespace

@@ -1,0 +1,72 @@
+// astar-cegar-pdb (A* on one projection with a counterexample-refined pattern, the fast MazeNamo
+// label engine) on the ten MazeNamo tasks of tests/data: the plan the validator accepts has the
+// optimal cost, the one astar-lmcut finds (pinned from astar-lmcut runs; two are rerun here with
+// astar-lmcut to keep the pins honest), and the expansions are pinned. The refinement, the
+// abstract path's tie-breaking or A*'s tie-breaking moves the expansions; they should move only
+// on purpose. On these tasks the refined projection also expands no more states than LM-cut.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+
+#include "flax/pddl.hpp"
+#include "flax/search.hpp"
+#include "flax/solve.hpp"
+#include "test_data.hpp"
+
+namespace flax {
+namespace {
+
+struct Pinned {
+  int problem;
+  int64_t optimal_cost;       // astar-lmcut's
+  int64_t lmcut_expansions;   // astar-lmcut's
+  int64_t expansions;         // astar-cegar-pdb's
+};
+
+SolveResult solve_easy(int problem, const std::string& engine) {
+  const LiftedTask task =
+      load_task(testing::test_data("reference/domains/mazenamo.pddl"),
+                testing::test_data("reference/mazenamo/10x10_easy/mazenamo_problem_" +
+                                   std::to_string(problem) + ".pddl"));
+  SearchOptions options;
+  options.engine = engine;
+  options.node_limit = 100000;  // far above the expansions expected: a failure, not a hang
+  return solve(task, options);
+}
+
+TEST(CegarPdb, OptimalAndPinnedOnTheEasyMazeNamoTasks) {
+  const Pinned pinned[] = {{0, 12, 15, 14},  {1, 13, 44, 20}, {2, 27, 780, 403},
+                           {3, 11, 30, 20},  {4, 18, 51, 32}, {5, 16, 71, 37},
+                           {6, 12, 22, 12},  {7, 19, 67, 53}, {8, 22, 130, 127},
+                           {9, 15, 25, 15}};
+  for (const Pinned& p : pinned) {
+    const SolveResult result = solve_easy(p.problem, "astar-cegar-pdb");
+    ASSERT_EQ(result.status, SearchStatus::kSolved) << "problem " << p.problem;
+    ASSERT_TRUE(result.plan_on_full.has_value()) << result.invalid_reason;
+    EXPECT_EQ(result.cost, p.optimal_cost) << "problem " << p.problem;
+    EXPECT_EQ(result.search.expansions, p.expansions) << "problem " << p.problem;
+    EXPECT_LE(result.search.expansions, p.lmcut_expansions) << "problem " << p.problem;
+  }
+  for (int problem : {0, 1}) {
+    const SolveResult lmcut = solve_easy(problem, "astar-lmcut");
+    ASSERT_EQ(lmcut.status, SearchStatus::kSolved);
+    EXPECT_EQ(lmcut.cost, pinned[problem].optimal_cost);
+    EXPECT_EQ(lmcut.search.expansions, pinned[problem].lmcut_expansions);
+  }
+}
+
+// The same engine twice gives the same plan (the label must be deterministic).
+TEST(CegarPdb, DeterministicPlan) {
+  const SolveResult a = solve_easy(2, "astar-cegar-pdb");
+  const SolveResult b = solve_easy(2, "astar-cegar-pdb");
+  ASSERT_TRUE(a.plan.has_value());
+  ASSERT_TRUE(b.plan.has_value());
+  EXPECT_FALSE(a.plan->steps.empty());
+  EXPECT_TRUE(*a.plan == *b.plan);
+  EXPECT_EQ(a.search.expansions, b.search.expansions);
+  EXPECT_EQ(a.search.evaluations, b.search.evaluations);
+}
+
+}  // namespace
+}  // namespace flax
