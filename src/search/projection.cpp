@@ -285,6 +285,7 @@ std::vector<int32_t> Projection::step_operators(const std::vector<int64_t>& dist
 
 std::vector<int32_t> refine_pattern(const GroundTask& task, std::vector<int32_t> pattern,
                                     int64_t max_states, int max_refinements) {
+  constexpr int64_t kMaxRefinedTransitions = int64_t{1} << 24;
   const int32_t vars = task.num_variables();
   std::vector<char> in(vars, 0), skipped(vars, 0);
   int64_t states = 1;
@@ -323,6 +324,26 @@ std::vector<int32_t> refine_pattern(const GroundTask& task, std::vector<int32_t>
       return task.variables[a].domain_size() < task.variables[b].domain_size();
     });
     return best;
+  };
+  // At most how many transitions the projection on the pattern plus v would have: per task
+  // operator that changes a pattern variable, the abstract states that agree with its
+  // preconditions on the pattern (merging only lowers it). Keeps the transition table's memory
+  // bounded on tasks with many operators that few pattern variables constrain.
+  auto transitions_bound = [&](int32_t v) {
+    const int64_t new_states = states * task.variables[v].domain_size();
+    int64_t total = 0;
+    for (const GroundOperator& op : task.operators) {
+      bool changes = false;
+      for (const FactPair& e : op.effects) changes = changes || in[e.var] || e.var == v;
+      if (!changes) continue;
+      int64_t n = new_states;
+      for (const FactPair& p : op.preconditions) {
+        if (in[p.var] || p.var == v) n /= task.variables[p.var].domain_size();
+      }
+      total += n;
+      if (total > kMaxRefinedTransitions) break;
+    }
+    return total;
   };
   for (int round = 0; round < max_refinements; ++round) {
     std::sort(pattern.begin(), pattern.end());
@@ -369,7 +390,8 @@ std::vector<int32_t> refine_pattern(const GroundTask& task, std::vector<int32_t>
     int32_t chosen = -1;
     for (int32_t v : candidates) {
       if (in[v] || skipped[v]) continue;
-      if (states * task.variables[v].domain_size() > max_states) {
+      if (states * task.variables[v].domain_size() > max_states ||
+          transitions_bound(v) > kMaxRefinedTransitions) {
         skipped[v] = 1;
         continue;
       }

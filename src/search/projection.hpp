@@ -36,8 +36,8 @@ std::vector<int32_t> select_pattern(const GroundTask& task, int64_t max_states);
 // robot walks through is not empty) add that precondition's variable; when the plan runs
 // through but a goal fact outside the pattern fails, add its variable. Repeats until the
 // abstract plan is a concrete one, no abstract plan exists, or the next variable would take the
-// pattern past `max_states` abstract states (the flaw's other variables are tried first), or
-// after `max_refinements` projections. Deterministic: the
+// pattern past `max_states` abstract states or its projection past 2^24 transitions (the
+// flaw's other variables are tried first), or after `max_refinements` projections. Deterministic: the
 // abstract plan follows the first optimal edge (abstract operator order) at each state, and
 // among a step's task operators the flaw is read from the one with fewest failed
 // preconditions (the first such). Sorted by variable.
