@@ -6,11 +6,13 @@
 
 namespace flax::search {
 
-SearchResult astar_search(const GroundTask& task, Heuristic& heuristic, const Limits& limits) {
+namespace {
+SearchResult astar_search_unguarded(const GroundTask& task, Heuristic& heuristic,
+                                    const Limits& limits) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   SearchResult result;
-  StateSpace space(task);
+  StateSpace space(task, limits.deadline);
   LimitChecker checker(limits);
   auto finish = [&](SearchResult r) {
     r.stats.registered_states = space.num_states();
@@ -36,15 +38,16 @@ SearchResult astar_search(const GroundTask& task, Heuristic& heuristic, const Li
     auto timed_evaluate = [&](StateView state, StateId id) {
       const auto before = Clock::now();
       const int64_t h = heuristic.evaluate(state, id, nullptr);
-      result.stats.heuristic_seconds += std::chrono::duration<double>(Clock::now() - before).count();
+      result.stats.heuristic_seconds +=
+          std::chrono::duration<double>(Clock::now() - before).count();
       return h;
     };
     const int64_t h0 = timed_evaluate(values, initial);
     if (h0 != kDeadEnd) result.stats.initial_h = h0;
     h_cache.push_back(h0);
     if (h0 == kDeadEnd) {
-      result.status = heuristic.dead_ends_are_reliable() ? SearchStatus::kUnsolvable
-                                                         : SearchStatus::kExhausted;
+      result.status =
+          heuristic.dead_ends_are_reliable() ? SearchStatus::kUnsolvable : SearchStatus::kExhausted;
       return finish(std::move(result));
     }
     space.g[initial] = 0;
@@ -108,6 +111,11 @@ SearchResult astar_search(const GroundTask& task, Heuristic& heuristic, const Li
     result.status = SearchStatus::kMemoryLimit;
     return finish(std::move(result));
   }
+}
+}  // namespace
+
+SearchResult astar_search(const GroundTask& task, Heuristic& heuristic, const Limits& limits) {
+  return guard_setup([&] { return astar_search_unguarded(task, heuristic, limits); });
 }
 
 }  // namespace flax::search

@@ -65,9 +65,9 @@ class Bfws {
   Bfws(const GroundTask& task, const BfwsConfig& config, const Limits& limits)
       : task_(task),
         config_(config),
-        space_(task),
+        space_(task, limits.deadline),
         checker_(limits),
-        planner_(task, CostType::kOne),
+        planner_(task, CostType::kOne, limits.deadline),
         novelty_(planner_.num_facts(), config.max_width, config.novelty_budget_bytes) {}
 
   SearchResult run();
@@ -216,8 +216,10 @@ SearchResult Bfws::run() {
 
 SearchResult bfws_search(const GroundTask& task, const BfwsConfig& config, const Limits& limits) {
   try {
-    Bfws search(task, config, limits);
-    return search.run();
+    return guard_setup([&] {
+      Bfws search(task, config, limits);
+      return search.run();
+    });
   } catch (const std::bad_alloc&) {
     SearchResult result;
     result.status = SearchStatus::kMemoryLimit;

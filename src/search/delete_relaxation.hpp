@@ -13,6 +13,8 @@
 //   by one extra zero-cost operator goal_op whose preconditions are the goal facts.
 // - cost[o] is the operator's cost as the heuristic sees it (CostType: the task's own, or 1),
 //   read through the view, never from a copy of the task.
+// - build() polls `deadline` once per few thousand operators and throws SetupTimeUp
+//   (search/setup_poller.hpp) once it has passed.
 // - Used by every heuristic on the delete relaxation (h^max, h^add, h^FF through
 //   RelaxedExploration, LM-cut, the landmark generator and landmark count): one layout.
 #pragma once
@@ -20,8 +22,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "flax/deadline.hpp"
 #include "flax/ground_task.hpp"
 #include "search/heuristic.hpp"
+#include "search/setup_poller.hpp"
 
 namespace flax::search {
 
@@ -47,7 +51,10 @@ struct RelaxedTask {
   enum class Achievers { kIndexed, kNotIndexed };
 
   static RelaxedTask build(const GroundTask& task, bool artificial, CostType cost_type,
-                           Achievers achievers = Achievers::kIndexed) {
+                           Achievers achievers = Achievers::kIndexed,
+                           const Deadline& deadline = Deadline()) {
+    SetupPoller poll(deadline);
+    poll.check();
     RelaxedTask r;
     r.fact_offset.resize(task.variables.size());
     for (size_t v = 0; v < task.variables.size(); ++v) {
@@ -66,6 +73,7 @@ struct RelaxedTask {
     r.eff_begin.reserve(r.num_ops + 1);
     r.cost.reserve(r.num_ops);
     for (const GroundOperator& op : task.operators) {
+      poll();
       r.pre_begin.push_back(static_cast<int32_t>(r.pre.size()));
       r.eff_begin.push_back(static_cast<int32_t>(r.eff.size()));
       for (const FactPair& p : op.preconditions) r.pre.push_back(r.fact(p));
@@ -85,7 +93,9 @@ struct RelaxedTask {
     r.pre_begin.push_back(static_cast<int32_t>(r.pre.size()));
     r.eff_begin.push_back(static_cast<int32_t>(r.eff.size()));
 
+    poll.check();
     build_index(r.num_props, r.num_ops, r.pre_begin, r.pre, r.pre_of_begin, r.pre_of);
+    poll.check();
     if (achievers == Achievers::kIndexed) {
       build_index(r.num_props, r.num_ops, r.eff_begin, r.eff, r.ach_begin, r.ach);
     }

@@ -4,9 +4,10 @@
 
 namespace flax::search {
 
-RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType cost_type)
+RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType cost_type,
+                                       const Deadline& deadline)
     : relaxed_(RelaxedTask::build(task, /*artificial=*/false, cost_type,
-                                  RelaxedTask::Achievers::kNotIndexed)) {
+                                  RelaxedTask::Achievers::kNotIndexed, deadline)) {
   const int num_facts = relaxed_.num_facts;
   const int num_ops = relaxed_.num_ops;
   is_goal_.assign(num_facts, 0);

@@ -20,8 +20,8 @@
 
 #include "base/bucket_queue.hpp"
 #include "flax/ground_task.hpp"
-#include "search/heuristic.hpp"
 #include "search/delete_relaxation.hpp"
+#include "search/heuristic.hpp"
 
 namespace flax::search {
 
@@ -30,7 +30,9 @@ class RelaxedExploration {
   enum class Mode { kMax, kAdd };
 
   // Operator costs as `cost_type` says (a view: the task is not copied).
-  RelaxedExploration(const GroundTask& task, CostType cost_type);
+  // Building the relaxed task polls `deadline` (throws SetupTimeUp).
+  RelaxedExploration(const GroundTask& task, CostType cost_type,
+                     const Deadline& deadline = Deadline());
 
   // Returns false when some goal fact is unreachable (a reliable dead end).
   bool explore(std::span<const int32_t> state, Mode mode);

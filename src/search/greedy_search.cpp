@@ -56,7 +56,8 @@ struct GreedyLists {
 template <class Entry>
 GreedyLists make_lists(AlternationOpenList<Entry>& open, const GreedyConfig& config) {
   GreedyLists lists;
-  for (size_t i = 0; i < config.heuristics.size(); ++i) lists.regular.push_back(open.add_list(false));
+  for (size_t i = 0; i < config.heuristics.size(); ++i)
+    lists.regular.push_back(open.add_list(false));
   if (config.preferred_operators) {
     for (size_t i = 0; i < config.heuristics.size(); ++i) {
       lists.preferred.push_back(open.add_list(true));
@@ -69,8 +70,8 @@ GreedyLists make_lists(AlternationOpenList<Entry>& open, const GreedyConfig& con
 // `reliable` says whether all such reports were proofs). Preferred operators, when wanted, are
 // collected into `preferred` deduplicated, in the order the heuristics give them.
 bool evaluate_all(const GreedyConfig& config, std::span<const int32_t> values, StateId id,
-                  std::vector<int64_t>& h, std::vector<int32_t>* preferred,
-                  OperatorMarks& marks, std::vector<int32_t>& scratch, bool& reliable) {
+                  std::vector<int64_t>& h, std::vector<int32_t>* preferred, OperatorMarks& marks,
+                  std::vector<int32_t>& scratch, bool& reliable) {
   h.assign(config.heuristics.size(), 0);
   if (preferred) {
     preferred->clear();
@@ -116,11 +117,12 @@ SearchResult finish(SearchResult result, const StateSpace& space, Clock::time_po
 
 }  // namespace
 
-SearchResult lazy_greedy_search(const GroundTask& task, const GreedyConfig& config,
-                                const Limits& limits) {
+namespace {
+SearchResult lazy_greedy_search_unguarded(const GroundTask& task, const GreedyConfig& config,
+                                          const Limits& limits) {
   const auto start = Clock::now();
   SearchResult result;
-  StateSpace space(task);
+  StateSpace space(task, limits.deadline);
   LimitChecker checker(limits);
   try {
     struct Entry {
@@ -208,12 +210,14 @@ SearchResult lazy_greedy_search(const GroundTask& task, const GreedyConfig& conf
     return finish(std::move(result), space, start);
   }
 }
+}  // namespace
 
-SearchResult eager_greedy_search(const GroundTask& task, const GreedyConfig& config,
-                                 const Limits& limits) {
+namespace {
+SearchResult eager_greedy_search_unguarded(const GroundTask& task, const GreedyConfig& config,
+                                           const Limits& limits) {
   const auto start = Clock::now();
   SearchResult result;
-  StateSpace space(task);
+  StateSpace space(task, limits.deadline);
   LimitChecker checker(limits);
   try {
     AlternationOpenList<StateId> open;
@@ -305,6 +309,17 @@ SearchResult eager_greedy_search(const GroundTask& task, const GreedyConfig& con
     result.status = SearchStatus::kMemoryLimit;
     return finish(std::move(result), space, start);
   }
+}
+}  // namespace
+
+SearchResult lazy_greedy_search(const GroundTask& task, const GreedyConfig& config,
+                                const Limits& limits) {
+  return guard_setup([&] { return lazy_greedy_search_unguarded(task, config, limits); });
+}
+
+SearchResult eager_greedy_search(const GroundTask& task, const GreedyConfig& config,
+                                 const Limits& limits) {
+  return guard_setup([&] { return eager_greedy_search_unguarded(task, config, limits); });
 }
 
 }  // namespace flax::search

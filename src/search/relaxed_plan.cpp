@@ -4,9 +4,9 @@
 
 namespace flax::search {
 
-RelaxedPlanner::RelaxedPlanner(const GroundTask& task, CostType cost_type)
+RelaxedPlanner::RelaxedPlanner(const GroundTask& task, CostType cost_type, const Deadline& deadline)
     : task_(task),
-      exploration_(task, cost_type),
+      exploration_(task, cost_type, deadline),
       fact_mark_(exploration_.num_facts(), 0),
       op_mark_(exploration_.num_operators(), 0) {
   stack_.reserve(exploration_.num_facts());

@@ -22,7 +22,8 @@ namespace flax::search {
 
 class RelaxedPlanner {
  public:
-  RelaxedPlanner(const GroundTask& task, CostType cost_type);
+  // Building the relaxed task polls `deadline` (throws SetupTimeUp, search/setup_poller.hpp).
+  RelaxedPlanner(const GroundTask& task, CostType cost_type, const Deadline& deadline = Deadline());
 
   bool compute(StateView state);
 

@@ -8,6 +8,8 @@
 #include "flax/errors.hpp"
 #include "search/engines.hpp"
 #include "search/heuristic.hpp"
+#include "search/search_space.hpp"
+#include "search/setup_poller.hpp"
 
 namespace flax {
 
@@ -31,7 +33,9 @@ using search::Limits;
 // boost 1000, heuristics on unit costs (cost type "one"), no reopening.
 SearchResult lama_first(const GroundTask& task, const Limits& limits) {
   auto ff = search::make_hff(task, search::CostType::kOne);
+  search::SetupPoller(limits.deadline).check();
   auto landmarks = search::make_landmark_count(task);
+  search::SetupPoller(limits.deadline).check();
   search::GreedyConfig config;
   config.heuristics = {ff.get(), landmarks.get()};
   return search::lazy_greedy_search(task, config, limits);
@@ -40,6 +44,7 @@ SearchResult lama_first(const GroundTask& task, const Limits& limits) {
 // Eager GBFS with h^FF (unit costs) and its preferred operators, boost 1000.
 SearchResult gbfs_ff(const GroundTask& task, const Limits& limits) {
   auto ff = search::make_hff(task, search::CostType::kOne);
+  search::SetupPoller(limits.deadline).check();
   search::GreedyConfig config;
   config.heuristics = {ff.get()};
   return search::eager_greedy_search(task, config, limits);
@@ -51,11 +56,12 @@ SearchResult bfws(const GroundTask& task, const Limits& limits) {
 }
 
 using HeuristicFactory = std::unique_ptr<search::Heuristic> (*)(const GroundTask&,
-                                                                 search::CostType);
+                                                                search::CostType);
 
 // A* needs the task's own costs in h as well as in g, or it loses optimality.
 SearchResult astar_with(HeuristicFactory factory, const GroundTask& task, const Limits& limits) {
   auto heuristic = factory(task, search::CostType::kNormal);
+  search::SetupPoller(limits.deadline).check();
   return search::astar_search(task, *heuristic, limits);
 }
 
@@ -71,9 +77,9 @@ const std::vector<std::pair<std::string, Engine>>& engines() {
        [](const GroundTask& t, const Limits& l) { return astar_with(search::make_lmcut, t, l); }},
       {"astar-lmcut-pdb",
        [](const GroundTask& t, const Limits& l) {
-         return astar_with([](const GroundTask& task, search::CostType c) {
-           return search::make_lmcut_pdb(task, c);
-         }, t, l);
+         return astar_with([](const GroundTask& task,
+                              search::CostType c) { return search::make_lmcut_pdb(task, c); },
+                           t, l);
        }},
       {"astar-blind",
        [](const GroundTask& t, const Limits& l) { return astar_with(search::make_blind, t, l); }},
@@ -97,7 +103,20 @@ SearchResult run_search(const GroundTask& task, const SearchOptions& options) {
   limits.deadline = options.deadline;
   limits.memory_limit_mb = options.memory_limit_mb;
   limits.node_limit = options.node_limit;
-  return it->second(task, limits);
+  // No engine starts after its deadline, and one whose set-up (successor generator, relaxed
+  // task: seconds on millions of operators) runs past it stops there (search/setup_poller.hpp).
+  auto out_of_time = [] {
+    SearchResult result;
+    result.status = SearchStatus::kTimeLimit;
+    result.stats.peak_memory_kb = search::peak_rss_kb();
+    return result;
+  };
+  if (limits.deadline.expired()) return out_of_time();
+  try {
+    return it->second(task, limits);
+  } catch (const search::SetupTimeUp&) {
+    return out_of_time();
+  }
 }
 
 int64_t process_peak_memory_kb() { return search::peak_rss_kb(); }

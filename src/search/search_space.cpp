@@ -9,8 +9,8 @@
 
 namespace flax::search {
 
-StateSpace::StateSpace(const GroundTask& task)
-    : task_(task), packer_(task), registry_(packer_), generator_(task) {
+StateSpace::StateSpace(const GroundTask& task, const Deadline& deadline)
+    : task_(task), packer_(task), registry_(packer_), generator_(task, deadline) {
   scratch_.resize(packer_.num_words());
 }
 

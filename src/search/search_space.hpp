@@ -18,6 +18,7 @@
 #include "flax/search.hpp"
 #include "search/heuristic.hpp"
 #include "search/packed_state.hpp"
+#include "search/setup_poller.hpp"
 #include "search/state_registry.hpp"
 #include "search/successor_generator.hpp"
 
@@ -27,7 +28,8 @@ enum class NodeStatus : uint8_t { kNew, kOpen, kClosed, kDeadEnd };
 
 class StateSpace {
  public:
-  explicit StateSpace(const GroundTask& task);
+  // The successor generator's build polls `deadline` (throws SetupTimeUp, search/setup_poller.hpp).
+  explicit StateSpace(const GroundTask& task, const Deadline& deadline = Deadline());
 
   StateId register_initial();
   // The successor of `parent` under `op` (registered); second is true when it was new. New
@@ -85,6 +87,20 @@ class LimitChecker {
 // Resident set size and its peak (VmHWM) of this process, in KiB; 0 if /proc is unavailable.
 int64_t current_rss_kb();
 int64_t peak_rss_kb();
+
+// Runs an engine: a set-up that the deadline cut short (SetupTimeUp, search/setup_poller.hpp)
+// is the engine's time limit.
+template <class Run>
+SearchResult guard_setup(Run&& run) {
+  try {
+    return run();
+  } catch (const SetupTimeUp&) {
+    SearchResult result;
+    result.status = SearchStatus::kTimeLimit;
+    result.stats.peak_memory_kb = peak_rss_kb();
+    return result;
+  }
+}
 
 // Sum of task costs along `plan`.
 int64_t plan_cost(const GroundTask& task, const std::vector<int32_t>& plan);

@@ -6,7 +6,10 @@
 
 namespace flax::search {
 
-SuccessorGenerator::SuccessorGenerator(const GroundTask& task) : task_(task) {
+SuccessorGenerator::SuccessorGenerator(const GroundTask& task, const Deadline& deadline)
+    : task_(task) {
+  SetupPoller poll(deadline);
+  poll.check();
   // Operators sorted by their precondition lists (each sorted by variable), ties by id (the
   // order of a stable sort): every node of the tree is then a contiguous range of this order.
   // The sort compares 64-bit keys holding the first two preconditions ((var + 1) << 16 | value
@@ -23,18 +26,20 @@ SuccessorGenerator::SuccessorGenerator(const GroundTask& task) : task_(task) {
   };
   std::vector<Key> keys(n);
   for (int32_t op = 0; op < n; ++op) {
+    poll();
     const auto& pre = task.operators[op].preconditions;
     uint64_t prefix = 0;
     for (size_t k = 0; k < 2; ++k) {
       prefix <<= 32;
       if (packable && k < pre.size()) {
-        prefix |= (static_cast<uint64_t>(pre[k].var) + 1) << 16 |
-                  static_cast<uint64_t>(pre[k].value);
+        prefix |=
+            (static_cast<uint64_t>(pre[k].var) + 1) << 16 | static_cast<uint64_t>(pre[k].value);
       }
     }
     keys[op] = {prefix, op};
   }
   std::sort(keys.begin(), keys.end(), [&](const Key& a, const Key& b) {
+    poll();
     if (a.prefix != b.prefix) return a.prefix < b.prefix;
     const auto& x = task.operators[a.op].preconditions;
     const auto& y = task.operators[b.op].preconditions;
@@ -51,6 +56,7 @@ SuccessorGenerator::SuccessorGenerator(const GroundTask& task) : task_(task) {
   order_.resize(n);
   sorted_begin_.resize(static_cast<size_t>(n) + 1);
   for (int32_t i = 0; i < n; ++i) {
+    poll();
     order_[i] = keys[i].op;
     sorted_begin_[i] = static_cast<int32_t>(sorted_pre_.size());
     const auto& pre = task.operators[keys[i].op].preconditions;
@@ -58,7 +64,7 @@ SuccessorGenerator::SuccessorGenerator(const GroundTask& task) : task_(task) {
   }
   sorted_begin_[n] = static_cast<int32_t>(sorted_pre_.size());
   keys = {};
-  build(0, n, 0);
+  build(0, n, 0, poll);
   order_ = {};
   sorted_begin_ = {};
   sorted_pre_ = {};
@@ -69,8 +75,9 @@ SuccessorGenerator::SuccessorGenerator(const GroundTask& task) : task_(task) {
 // their next precondition, so the smallest next variable is the switch: its operators form one
 // run, grouped by value (a child per value), and the others, still at `depth`, the don't-care
 // child.
-int32_t SuccessorGenerator::build(int32_t begin, int32_t end, int32_t depth) {
+int32_t SuccessorGenerator::build(int32_t begin, int32_t end, int32_t depth, SetupPoller& poll) {
   if (begin == end) return -1;
+  poll();
   const int32_t id = static_cast<int32_t>(nodes_.size());
   nodes_.emplace_back();
   Node node;
@@ -92,7 +99,7 @@ int32_t SuccessorGenerator::build(int32_t begin, int32_t end, int32_t depth) {
       const int32_t value = pre(first)[depth].value;
       int32_t last = first;
       while (last < run_end && pre(last)[depth].value == value) ++last;
-      kids.emplace_back(value, build(first, last, depth + 1));
+      kids.emplace_back(value, build(first, last, depth + 1, poll));
       first = last;
     }
     // A table indexed by value where it is dense enough, else the present values, searched:
@@ -113,7 +120,7 @@ int32_t SuccessorGenerator::build(int32_t begin, int32_t end, int32_t depth) {
         children_.push_back(child);
       }
     }
-    node.dont_care = build(run_end, end, depth);
+    node.dont_care = build(run_end, end, depth, poll);
   }
   nodes_[id] = node;
   return id;

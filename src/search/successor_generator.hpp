@@ -5,7 +5,9 @@
 // (a child per value) and has a "don't care" child for operators that do not mention that
 // variable. Lookup visits only the branches consistent with the state.
 //
-// Contract: applicable_operators() appends the applicable operator ids in increasing id order,
+// Contract: the constructor polls `deadline` (every few thousand steps of its loops, the sort's
+// comparisons included) and throws SetupTimeUp (search/setup_poller.hpp) once it has passed.
+// applicable_operators() appends the applicable operator ids in increasing id order,
 // so successor order (and hence every tie-break downstream) is independent of the tree's shape.
 #pragma once
 
@@ -13,13 +15,15 @@
 #include <span>
 #include <vector>
 
+#include "flax/deadline.hpp"
 #include "flax/ground_task.hpp"
+#include "search/setup_poller.hpp"
 
 namespace flax::search {
 
 class SuccessorGenerator {
  public:
-  explicit SuccessorGenerator(const GroundTask& task);
+  explicit SuccessorGenerator(const GroundTask& task, const Deadline& deadline = Deadline());
 
   void applicable_operators(std::span<const int32_t> state, std::vector<int32_t>& out) const;
 
@@ -27,16 +31,16 @@ class SuccessorGenerator {
 
  private:
   struct Node {
-    int32_t ops_begin = 0;   // into ops_: operators decided at this node
+    int32_t ops_begin = 0;  // into ops_: operators decided at this node
     int32_t ops_end = 0;
-    int32_t var = -1;        // switch variable, -1 if none
-    int32_t children = 0;    // into children_ (and child_values_ when sparse)
+    int32_t var = -1;          // switch variable, -1 if none
+    int32_t children = 0;      // into children_ (and child_values_ when sparse)
     int32_t num_children = 0;  // dense: domain_size(var) node ids (-1: none); sparse: the
                                // children that exist, with their values in child_values_
     bool dense = true;
     int32_t dont_care = -1;  // child for operators not mentioning var
   };
-  int32_t build(int32_t begin, int32_t end, int32_t depth);
+  int32_t build(int32_t begin, int32_t end, int32_t depth, SetupPoller& poll);
 
   const GroundTask& task_;
   std::vector<Node> nodes_;

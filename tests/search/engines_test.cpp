@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <stop_token>
+#include <string>
 
 #include "flax/errors.hpp"
 #include "flax/search.hpp"
@@ -207,6 +209,42 @@ TEST(RunSearch, LamaFirstSolvesProvesAndIsDeterministic) {
   limited.engine = "lama-first";
   limited.node_limit = 50;
   EXPECT_EQ(run_search(testing::trap_task(12), limited).status, SearchStatus::kNodeLimit);
+}
+
+// Issue 19: on a ground task of millions of operators an engine's set-up (successor generator,
+// relaxed task) took seconds, and it ran after the deadline. Now no engine starts once the
+// deadline has passed, and each set-up polls it: nothing is expanded or evaluated.
+TEST(RunSearch, NoEngineWorksPastAnExpiredDeadline) {
+  const GroundTask task = testing::switches_task(6, 5, 6, 1);
+  for (const std::string& engine : search_engines()) {
+    SearchOptions options;
+    options.engine = engine;
+    options.deadline = Deadline::in_seconds(0);
+    const SearchResult result = run_search(task, options);
+    EXPECT_EQ(result.status, SearchStatus::kTimeLimit) << engine;
+    EXPECT_EQ(result.stats.expansions, 0) << engine;
+    EXPECT_EQ(result.stats.evaluations, 0) << engine;
+    EXPECT_TRUE(result.plan.empty()) << engine;
+  }
+  // The engines called directly stop in their set-up (SetupTimeUp becomes the time limit).
+  Limits expired;
+  expired.deadline = Deadline::in_seconds(0);
+  for (Kind kind : kAllKinds) {
+    const SearchResult result = run(kind, task, expired);
+    EXPECT_EQ(result.status, SearchStatus::kTimeLimit);
+    EXPECT_EQ(result.stats.expansions, 0);
+  }
+  const SearchResult bfws = bfws_search(task, BfwsConfig{}, expired);
+  EXPECT_EQ(bfws.status, SearchStatus::kTimeLimit);
+  EXPECT_EQ(bfws.stats.expansions, 0);
+  // A stop request (the portfolio's cancellation) is the same.
+  std::stop_source stop;
+  stop.request_stop();
+  SearchOptions stopped;
+  stopped.deadline = Deadline().with_stop(stop.get_token());
+  EXPECT_EQ(run_search(task, stopped).status, SearchStatus::kTimeLimit);
+  // Without a deadline the same task is solved.
+  EXPECT_EQ(run_search(task, SearchOptions{}).status, SearchStatus::kSolved);
 }
 
 TEST(RunSearch, DefaultEngineIsBfws) {

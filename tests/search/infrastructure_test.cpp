@@ -7,6 +7,8 @@
 #include "search/open_list.hpp"
 #include "search/packed_state.hpp"
 #include "search/state_registry.hpp"
+#include "search/delete_relaxation.hpp"
+#include "search/search_space.hpp"
 #include "search/successor_generator.hpp"
 #include "toy_tasks.hpp"
 
@@ -90,6 +92,20 @@ TEST(StateRegistry, DeduplicatesAndKeepsDenseIds) {
   auto [id, fresh] = registry.insert(registry.packed(42));
   EXPECT_EQ(id, 42);
   EXPECT_FALSE(fresh);
+}
+
+// The set-up of successor generation and of the relaxed task polls the deadline (issue 19).
+TEST(SuccessorGenerator, SetUpStopsAtAnExpiredDeadline) {
+  const GroundTask task = random_task(7, 12, 5000);
+  const Deadline expired = Deadline::in_seconds(0);
+  EXPECT_THROW(SuccessorGenerator(task, expired), SetupTimeUp);
+  EXPECT_THROW(RelaxedTask::build(task, false, CostType::kOne, RelaxedTask::Achievers::kIndexed,
+                                  expired),
+               SetupTimeUp);
+  EXPECT_THROW(StateSpace(task, expired), SetupTimeUp);
+  // Without one (the default) they build as before.
+  EXPECT_GT(SuccessorGenerator(task).num_nodes(), 0);
+  EXPECT_EQ(RelaxedTask::build(task, false, CostType::kOne).num_ops, 5000);
 }
 
 TEST(SuccessorGenerator, MatchesBruteForceOnRandomTasks) {
