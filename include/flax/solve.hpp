@@ -50,9 +50,14 @@ struct SolveResult {
 // unsolvable in milliseconds where the engine's heuristic (h^FF, landmarks) would wander the
 // same small state space for its whole slice; a plan it finds is optimal and kept. Anything else
 // (the node or time cap) hands the task to the engine, having cost at most the cap.
+// A task of more than `max_operators` operators is not checked: the blind search's own set-up
+// (its successor generator) costs about 0.75 s of CPU per million operators before its first
+// expansion, and no such task was ever decided by the check (issue 19: the largest decided in the
+// fifth session's 20x20-50x50 runs had 147k operators).
 struct ExhaustiveCheck {
   int64_t nodes = 0;     // 0: no check
   double share = 0.1;    // of the deadline's time left, when the deadline is finite
+  int64_t max_operators = 500000;
 };
 
 // `options.deadline` bounds grounding and search together.
@@ -80,9 +85,13 @@ GroundingMode parse_grounding_mode(const std::string& name);
 struct GroundingPolicy {
   GroundingMode mode = GroundingMode::kFull;
   int64_t auto_full_below = 600000;
-  double first_factor = 1.5;
+  double first_factor = 1.0;
   double growth = 2.0;
   double round_share = 0.5;
+  // auto: the caller knows that the task's exploration passes auto_full_below (a restriction of
+  // it to fewer objects did: relaxed reachability only grows with objects), so round 0 skips
+  // the capped whole-task attempt and goes straight to the cut.
+  bool known_too_big = false;
 };
 
 // The solve() above with the grounding chosen by `grounding`; SolveResult::grounding describes the

@@ -186,7 +186,7 @@ class MethodRun {
         outcome = solve(full_grounding_->ground_full(deadline), task_, task_,
                         search_options(deadline), {});
       } else {
-        outcome = solve(task_, task_, search_options(deadline), options_.grounding);
+        outcome = solve(task_, task_, search_options(deadline), grounding_for(objects));
       }
     } else {
       LiftedTask subtask = task_.restrict(objects);
@@ -196,12 +196,29 @@ class MethodRun {
         outcome = solve(std::move(grounded), subtask, task_, search_options(deadline),
                         options_.exhaustive_check);
       } else {
-        outcome = solve(subtask, task_, search_options(deadline), options_.grounding,
+        outcome = solve(subtask, task_, search_options(deadline), grounding_for(objects),
                         options_.exhaustive_check);
       }
     }
+    // A round that cut means the exploration passed auto's threshold (grounding.rounds counts a
+    // timed-out later round too; a timed-out first round proves nothing).
+    if (outcome.grounding.partial || outcome.grounding.rounds > 1) too_big_.push_back(objects);
     report.decided_by_check = outcome.decided_by_check;
     return record(std::move(report), outcome);
+  }
+
+  // The policy of an attempt on `objects` (sorted ids of the full task): auto's capped
+  // whole-task attempt is skipped where the set contains one whose exploration already passed
+  // the threshold (relaxed reachability only grows with objects; issue 19: at 50x50 each PLOI,
+  // complement and fallback step paid the capped 600,000-instance exploration again).
+  GroundingPolicy grounding_for(const std::vector<ObjectId>& objects) const {
+    GroundingPolicy policy = options_.grounding;
+    for (const std::vector<ObjectId>& known : too_big_) {
+      if (std::includes(objects.begin(), objects.end(), known.begin(), known.end())) {
+        policy.known_too_big = true;
+      }
+    }
+    return policy;
   }
 
   // The first restriction is grounded on its own (a task solved at once never pays for the full
@@ -369,6 +386,7 @@ class MethodRun {
   std::vector<AddedObject> pending_added_;
   int restricted_attempts_ = 0;
   std::unique_ptr<FullGrounding> full_grounding_;
+  std::vector<std::vector<ObjectId>> too_big_;  // object sets whose exploration passed auto's cap
   SearchStatus last_status_ = SearchStatus::kTimeLimit;
   MethodResult result_;
 };

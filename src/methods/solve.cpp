@@ -95,7 +95,9 @@ void add_search_stats(const SearchStats& round, SearchStats& total) {
 // check's effort is reported with the engine's.
 SearchResult search_task(const GroundTask& task, const SearchOptions& options,
                          const ExhaustiveCheck& check, SolveResult& result) {
-  if (check.nodes <= 0) return run_search(task, options);
+  if (check.nodes <= 0 || task.num_operators() > check.max_operators) {
+    return run_search(task, options);
+  }
   SearchResult checked = exhaustive_check(task, options, check);
   if (checked.status == SearchStatus::kSolved || checked.status == SearchStatus::kUnsolvable) {
     result.decided_by_check = true;
@@ -162,7 +164,7 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
   double factor = policy.first_factor;
   // Once a round was cut, the task's exploration is known to exceed auto's threshold (that is
   // what let the round cut it): later rounds skip the capped whole-task attempt.
-  bool known_too_big = false;
+  bool known_too_big = policy.known_too_big;
   for (int round = 1;; ++round, factor *= policy.growth) {
     PartialGroundingOptions partial{factor, 0};
     if (policy.mode == GroundingMode::kAuto && !known_too_big) {

@@ -93,6 +93,43 @@ TEST(PartialSolve, AutoGroundsSmallTasksWholeAndLargeOnesInRounds) {
   ASSERT_EQ(cut.status, SearchStatus::kSolved);
   EXPECT_TRUE(cut.plan_on_full.has_value());
   EXPECT_LT(cut.grounding.operators, full.grounding.operators);
+
+  // A caller that knows the task is too big (a restriction of it was cut) skips the capped
+  // whole-task attempt: the same small task is then cut at once, as `partial` cuts it.
+  GroundingPolicy known = policy(GroundingMode::kAuto);
+  known.known_too_big = true;
+  const SolveResult skipped = solve(task, task, within(60), known);
+  const SolveResult partial = solve(task, task, within(60), policy(GroundingMode::kPartial));
+  ASSERT_EQ(skipped.status, SearchStatus::kSolved);
+  EXPECT_TRUE(skipped.plan_on_full.has_value());
+  EXPECT_EQ(skipped.grounding.partial, partial.grounding.partial);
+  EXPECT_EQ(skipped.grounding.rounds, partial.grounding.rounds);
+  EXPECT_EQ(skipped.grounding.operators, partial.grounding.operators);
+  EXPECT_TRUE(skipped.grounding.partial);
+}
+
+// Issue 19: a deadline that passes once grounding is done ends the attempt there. On a 50x50
+// maze the search's set-up on 2.6M operators ran 20 s past flax.plan's budget; now neither the
+// exhaustive check nor the engine starts (nothing is expanded), and the outcome is the time limit.
+TEST(PartialSolve, DeadlinePassedAfterGroundingEndsTheAttempt) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  GroundingResult grounded = ground(task);
+  ASSERT_EQ(grounded.status, GroundingStatus::kOk);
+  const int64_t operators = grounded.task.num_operators();
+  ASSERT_GT(operators, 1000);
+  SearchOptions expired;
+  expired.deadline = Deadline::in_seconds(0);
+  const SolveResult result = solve(std::move(grounded), task, task, expired,
+                                   ExhaustiveCheck{.nodes = 50000, .share = 0.1});
+  EXPECT_TRUE(result.grounded);
+  EXPECT_EQ(result.grounding.operators, operators);
+  EXPECT_EQ(result.status, SearchStatus::kTimeLimit);
+  EXPECT_EQ(result.search.expansions, 0);
+  EXPECT_EQ(result.search.evaluations, 0);
+  EXPECT_FALSE(result.plan.has_value());
+  // The same task with time to spare is solved: the deadline, not the task, ended the attempt.
+  const SolveResult solved = solve(task, task, within(60), policy(GroundingMode::kFull));
+  EXPECT_EQ(solved.status, SearchStatus::kSolved);
 }
 
 TEST(PartialSolve, MethodsUseThePolicy) {

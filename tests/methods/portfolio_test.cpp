@@ -146,6 +146,25 @@ TEST(ExhaustiveCheck, RefusesASmallUnsolvableTaskThatGroundingCannot) {
   EXPECT_LT(result.search.expansions, 1000);
 }
 
+// A task with more operators than the check's cap goes straight to the engine (issue 19: the
+// check's own set-up cost seconds on million-operator tasks): the same task as above, with the
+// cap one below its operator count, is not decided by the check.
+TEST(ExhaustiveCheck, SkipsTasksOverItsOperatorCap) {
+  const LiftedTask task = maze(kBoxBeforeTheGoal);
+  GroundingResult grounded = ground(task);
+  ASSERT_EQ(grounded.status, GroundingStatus::kOk) << grounded.reason;
+  const int64_t operators = grounded.task.num_operators();
+  ASSERT_GT(operators, 1);
+  SearchOptions options;
+  options.deadline = Deadline::in_seconds(60);
+  const SolveResult result =
+      solve(std::move(grounded), task, task, options,
+            ExhaustiveCheck{.nodes = 50000, .share = 0.1, .max_operators = operators - 1});
+  EXPECT_FALSE(result.decided_by_check);
+  EXPECT_NE(result.status, SearchStatus::kSolved);
+  EXPECT_EQ(result.detail.find("exhaustive check"), std::string::npos) << result.detail;
+}
+
 TEST(ExhaustiveCheck, HandsALargeTaskToTheEngine) {
   // 10x10 expert task 0 has far more than 100 reachable states: the check gives up at its cap
   // and the engine decides (here: its node limit).
