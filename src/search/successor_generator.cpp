@@ -38,9 +38,17 @@ SuccessorGenerator::SuccessorGenerator(const GroundTask& task, const Deadline& d
     }
     keys[op] = {prefix, op};
   }
-  std::sort(keys.begin(), keys.end(), [&](const Key& a, const Key& b) {
-    poll();
-    if (a.prefix != b.prefix) return a.prefix < b.prefix;
+  // In two passes, the same order as one sort by (prefix, lists, id): first by (prefix, id), a
+  // comparison of two integers; then each run of equal prefixes by (lists, id). The deadline is
+  // polled between runs (a run is the operators sharing their first two preconditions: at most a
+  // few thousand), so no comparison pays for a poll (one per comparison made the sort 29 %
+  // dearer, callgrind on 10x10 hard 0).
+  poll.check();
+  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+    return a.prefix != b.prefix ? a.prefix < b.prefix : a.op < b.op;
+  });
+  poll.check();
+  auto by_lists = [&](const Key& a, const Key& b) {
     const auto& x = task.operators[a.op].preconditions;
     const auto& y = task.operators[b.op].preconditions;
     const size_t skip = packable ? std::min<size_t>({2, x.size(), y.size()}) : 0;
@@ -48,7 +56,14 @@ SuccessorGenerator::SuccessorGenerator(const GroundTask& task, const Deadline& d
                                                           y.begin() + skip, y.end());
     if (c != 0) return c < 0;
     return a.op < b.op;
-  });
+  };
+  for (auto run = keys.begin(); run != keys.end();) {
+    auto run_end = run + 1;
+    while (run_end != keys.end() && run_end->prefix == run->prefix) ++run_end;
+    if (run_end - run > 1) std::sort(run, run_end, by_lists);
+    for (auto k = run; k != run_end; ++k) poll();
+    run = run_end;
+  }
   size_t total = 0;
   for (const GroundOperator& op : task.operators) total += op.preconditions.size();
   sorted_pre_.reserve(total);

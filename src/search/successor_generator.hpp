@@ -5,8 +5,9 @@
 // (a child per value) and has a "don't care" child for operators that do not mention that
 // variable. Lookup visits only the branches consistent with the state.
 //
-// Contract: the constructor polls `deadline` (every few thousand steps of its loops, the sort's
-// comparisons included) and throws SetupTimeUp (search/setup_poller.hpp) once it has passed.
+// Contract: the constructor polls `deadline` (every few thousand steps of its loops and of the
+// sort's comparisons that read precondition lists) and throws SetupTimeUp
+// (search/setup_poller.hpp) once it has passed.
 // applicable_operators() appends the applicable operator ids in increasing id order,
 // so successor order (and hence every tie-break downstream) is independent of the tree's shape.
 #pragma once
