@@ -14,20 +14,8 @@ namespace {
 
 using namespace heuristics_testing;
 
-GroundTask key_door() {
-  GroundTask task = make_task({3, 2, 2});
-  add_op(task, {{0, 0}, {1, 0}}, {{1, 1}});
-  add_op(task, {{0, 0}}, {{0, 1}});
-  add_op(task, {{0, 1}}, {{0, 0}});
-  add_op(task, {{0, 1}, {1, 1}, {2, 0}}, {{2, 1}});
-  add_op(task, {{0, 1}, {2, 1}}, {{0, 2}});
-  add_op(task, {{0, 2}}, {{0, 1}});
-  task.goal = {{0, 2}};
-  return task;
-}
-
 TEST(LandmarkCount, KeyAndDoorAlongThePlan) {
-  GroundTask task = key_door();
+  GroundTask task = key_door_task();
   auto h = make_landmark_count(task);
   EXPECT_TRUE(h->path_dependent());
   State s = task.initial_state;
@@ -52,7 +40,7 @@ TEST(LandmarkCount, OutOfOrderLandmarkIsNotReached) {
   // Walking to B before picking the key reaches "at B", but "at A" is then required again: it is
   // the gn parent of the unreached "key held". Coming back to A by another path, the initial
   // state keeps its own (smaller) reached set.
-  GroundTask task = key_door();
+  GroundTask task = key_door_task();
   auto h = make_landmark_count(task);
   State init = task.initial_state;
   h->notify_initial_state(init, 0);

@@ -54,15 +54,7 @@ TEST(LmCut, IndependentGoalsAdd) {
 }
 
 TEST(LmCut, KeyAndDoor) {
-  // Robot at {A, B, C}, key {floor, held}, door {closed, open}; goal robot at C.
-  GroundTask task = make_task({3, 2, 2});
-  add_op(task, {{0, 0}, {1, 0}}, {{1, 1}});
-  add_op(task, {{0, 0}}, {{0, 1}});
-  add_op(task, {{0, 1}}, {{0, 0}});
-  add_op(task, {{0, 1}, {1, 1}, {2, 0}}, {{2, 1}});
-  add_op(task, {{0, 1}, {2, 1}}, {{0, 2}});
-  add_op(task, {{0, 2}}, {{0, 1}});
-  task.goal = {{0, 2}};
+  GroundTask task = key_door_task();
   EXPECT_EQ(optimal_cost(task, {0, 0, 0}), 4);
   EXPECT_EQ(lmcut_value(task, {0, 0, 0}), 4);
   EXPECT_EQ(lmcut_value(task, {1, 1, 0}), 2);
@@ -166,15 +158,7 @@ TEST(LmCutPdb, AdmissibleOnRandomTasks) {
 // variable alone walks through the closed door; the replay fails there, so the door joins; the
 // abstract plan then opens it without the key, so the key joins; that plan is a concrete one.
 TEST(RefinedPdb, KeyAndDoorGrowsTheDoorThenTheKey) {
-  GroundTask task = make_task({3, 2, 2});
-  add_op(task, {{0, 0}, {1, 0}}, {{1, 1}});
-  add_op(task, {{0, 0}}, {{0, 1}});
-  add_op(task, {{0, 1}}, {{0, 0}});
-  add_op(task, {{0, 1}, {1, 1}, {2, 0}}, {{2, 1}});
-  add_op(task, {{0, 1}, {2, 1}}, {{0, 2}});
-  add_op(task, {{0, 2}}, {{0, 1}});
-  task.goal = {{0, 2}};
-  task.initial_state = {0, 0, 0};
+  GroundTask task = key_door_task();
   ASSERT_EQ(select_pattern(task, 3), (std::vector<int32_t>{0}));
   EXPECT_EQ(refine_pattern(task, {0}, 3, 20), (std::vector<int32_t>{0}));
   EXPECT_EQ(refine_pattern(task, {0}, 6, 20), (std::vector<int32_t>{0, 2}));
