@@ -196,7 +196,20 @@ struct MethodInputs {
 // the domain's name) and the rule files (checked against the domain). Throws FlaxError: kUsage
 // for an unknown method, a seed without a model, or a method whose input is missing; kBadInput
 // for a file that does not load (the reader's message: file, rule, predicate).
+// = locate_method_inputs() then load_method_inputs().
 MethodInputs resolve_method_inputs(const MethodRequest& request, const Domain& domain,
                                    const MethodCaller& caller = {});
+
+// The first half: the method and the paths of the files it needs (model_path, relax_path,
+// comp_path: "" for what the method does not use), nothing read. Throws the kUsage errors above
+// and kBadInput for a shipped file that is missing.
+MethodInputs locate_method_inputs(const MethodRequest& request, const Domain& domain,
+                                  const MethodCaller& caller = {});
+
+// The second half: reads the files `inputs` names (the model, checked against the domain's
+// name; the rule files, checked against the domain) into its optionals. kBadInput for a file
+// that does not load. Lets a portfolio load a model on the thread of the member that needs it,
+// so that a member that needs nothing (pure) starts at once.
+void load_method_inputs(MethodInputs& inputs, const Domain& domain);
 
 }  // namespace flax

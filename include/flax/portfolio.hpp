@@ -9,8 +9,8 @@
 // alike, so N above the number of distinct members runs that many.
 //
 // Contract:
-// - Every member is run_method() (flax/methods.hpp) with the stop token of one std::stop_source
-//   added; the deadline, the memory limit and the node limit are each member's own options (the
+// - Every member is its prepare hook, if any, then run_method() (flax/methods.hpp) with the stop
+//   token of one std::stop_source added; the deadline, the memory limit and the node limit are each member's own options (the
 //   memory limit is the process's: members share it). A member whose result carries a plan (valid
 //   on the full task: run_method's contract) requests the stop; every member polls it where it
 //   polls its deadline (grounding, every engine), so the others return within milliseconds.
@@ -25,6 +25,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,6 +38,10 @@ namespace flax {
 struct PortfolioMember {
   std::string name;        // "flax/lama-first", "pure/gbfs-ff", "flax/lama-first/schedule-2"
   MethodOptions options;
+  // Optional: run on the member's own thread just before run_method(), to fill in what only this
+  // member needs (`flax plan` loads the importance model and the rule files here, so that a pure
+  // member starts at once instead of waiting for them). Its exceptions are the member's.
+  std::function<void(MethodOptions&)> prepare{};
 };
 
 // The members for `threads` threads (at least 1) around `chosen` (see above).

@@ -14,9 +14,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -94,6 +97,7 @@ ExitCode exit_code_for(SearchStatus status) {
 
 // The model and rules explicit or the defaults shipped for the task's domain, resolved where
 // every front end resolves them (resolve_method_inputs, flax/methods.hpp).
+// Located here, loaded by the members that need them (plan_with_method).
 MethodInputs method_inputs(const PlanOptions& options, const LiftedTask& task) {
   MethodRequest request;
   request.method = options.method;
@@ -101,13 +105,37 @@ MethodInputs method_inputs(const PlanOptions& options, const LiftedTask& task) {
   request.relax_rules = options.relax_rules;
   request.comp_rules = options.comp_rules;
   request.seed = options.seed;
-  return resolve_method_inputs(request, *task.domain);
+  return locate_method_inputs(request, *task.domain);
+}
+
+// The portfolio hook of every member that needs the model or the rules: the first such member
+// loads them (on its own thread, while a pure member already grounds), the others wait for that
+// load and share it; a load that fails is every such member's error.
+std::function<void(MethodOptions&)> load_inputs_hook(MethodInputs& inputs, const Domain& domain) {
+  struct SharedLoad {
+    std::once_flag once;
+    std::exception_ptr error;
+  };
+  auto shared = std::make_shared<SharedLoad>();
+  return [&inputs, &domain, shared](MethodOptions& options) {
+    std::call_once(shared->once, [&] {
+      try {
+        load_method_inputs(inputs, domain);
+      } catch (...) {
+        shared->error = std::current_exception();
+      }
+    });
+    if (shared->error) std::rethrow_exception(shared->error);
+    options.model = inputs.model ? &*inputs.model : nullptr;
+    options.relaxation_rules = inputs.relaxation ? &*inputs.relaxation : nullptr;
+    options.complementary_rules = inputs.complementary ? &*inputs.complementary : nullptr;
+  };
 }
 
 // Runs the chosen method. Its plan has been validated on the full task, once, by solve() inside
 // the methods layer (flax/solve.hpp); this file trusts that result.
 PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
-                             const MethodInputs& inputs, const Deadline& deadline) {
+                             MethodInputs& inputs, const Deadline& deadline) {
   MethodOptions method_options;
   method_options.method = inputs.method;
   method_options.engine = options.engine;
@@ -117,12 +145,13 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.memory_limit_mb = options.memory_limit_mb;
   method_options.node_limit = options.node_limit;
   method_options.fallback = !options.no_fallback;
-  method_options.model = inputs.model ? &*inputs.model : nullptr;
-  method_options.relaxation_rules = inputs.relaxation ? &*inputs.relaxation : nullptr;
-  method_options.complementary_rules = inputs.complementary ? &*inputs.complementary : nullptr;
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
   const int threads = options.threads > 0 ? options.threads : default_threads();
-  const std::vector<PortfolioMember> members = portfolio_members(method_options, threads);
+  std::vector<PortfolioMember> members = portfolio_members(method_options, threads);
+  const auto load_inputs = load_inputs_hook(inputs, *task.domain);
+  for (PortfolioMember& member : members) {
+    if (member.options.method != Method::kPure) member.prepare = load_inputs;
+  }
   PortfolioResult ran = run_portfolio(task, members);
   MethodResult result = std::move(ran.result);
 
@@ -428,7 +457,7 @@ int run_plan(const PlanOptions& options) {
     }
     parse_grounding_mode(options.grounding);  // a bad value is refused before any work
     task = load_task_arg("flax plan", options.domain, options.problem);
-    const MethodInputs inputs = method_inputs(options, *task);
+    MethodInputs inputs = method_inputs(options, *task);
     if (!options.quiet) print_header(options, inputs);
     if (!std::isinf(options.time_limit)) {
       // Ends the process at the budget should the engines overrun it (budget_guard.hpp). Started

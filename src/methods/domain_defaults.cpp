@@ -66,6 +66,25 @@ std::optional<std::string> default_complementary_rules_path(const std::string& d
 
 MethodInputs resolve_method_inputs(const MethodRequest& request, const Domain& domain,
                                    const MethodCaller& caller) {
+  MethodInputs inputs = locate_method_inputs(request, domain, caller);
+  load_method_inputs(inputs, domain);
+  return inputs;
+}
+
+void load_method_inputs(MethodInputs& inputs, const Domain& domain) {
+  if (!inputs.model_path.empty() && !inputs.model) {
+    inputs.model = ImportanceModel::load(inputs.model_path, domain.name);
+  }
+  if (!inputs.relax_path.empty() && !inputs.relaxation) {
+    inputs.relaxation = RelaxationRules::load(inputs.relax_path, domain);
+  }
+  if (!inputs.comp_path.empty() && !inputs.complementary) {
+    inputs.complementary = ComplementaryRules::load(inputs.comp_path, domain);
+  }
+}
+
+MethodInputs locate_method_inputs(const MethodRequest& request, const Domain& domain,
+                                  const MethodCaller& caller) {
   MethodInputs inputs;
   const std::string& name = domain.name;
   const DomainDefaults defaults = domain_defaults(name);
@@ -115,17 +134,14 @@ MethodInputs resolve_method_inputs(const MethodRequest& request, const Domain& d
   };
   if (method != Method::kPure) {
     require(model_path, "an importance model", caller.model_option, default_model_name(name, 0));
-    inputs.model = ImportanceModel::load(model_path, name);
     inputs.model_path = model_path;
   }
   if (method == Method::kPloiRelax || method == Method::kFlax) {
     require(relax_path, "relaxation rules", caller.relax_option, defaults.relaxation_rules);
-    inputs.relaxation = RelaxationRules::load(relax_path, domain);
     inputs.relax_path = relax_path;
   }
   if (method == Method::kPloiComp || method == Method::kFlax) {
     require(comp_path, "complementary rules", caller.comp_option, defaults.complementary_rules);
-    inputs.complementary = ComplementaryRules::load(comp_path, domain);
     inputs.comp_path = comp_path;
   }
   return inputs;

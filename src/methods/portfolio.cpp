@@ -68,7 +68,9 @@ PortfolioResult run_portfolio(const LiftedTask& task,
   out.members.resize(members.size());
   if (members.size() == 1) {
     out.members[0].name = members[0].name;
-    out.members[0].result = run_method(task, members[0].options);
+    MethodOptions options = members[0].options;
+    if (members[0].prepare) members[0].prepare(options);
+    out.members[0].result = run_method(task, options);
   } else {
     std::stop_source stop;
     std::mutex mutex;
@@ -80,6 +82,7 @@ PortfolioResult run_portfolio(const LiftedTask& task,
         MethodOptions options = members[i].options;
         options.stop = stop.get_token();
         try {
+          if (members[i].prepare) members[i].prepare(options);
           MethodResult result = run_method(task, options);
           std::lock_guard<std::mutex> lock(mutex);
           out.members[i].stopped = stop.stop_requested() && !result.plan &&

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <stop_token>
 #include <string>
+#include <thread>
 
 #include "flax/errors.hpp"
 #include "flax/ground_task.hpp"
@@ -117,6 +118,57 @@ TEST(Portfolio, AMemberErrorStopsTheOthersAndIsRethrown) {
   broken.engine = "no-such-engine";
   const auto start = std::chrono::steady_clock::now();
   EXPECT_THROW(run_portfolio(task, {{"slow", slow}, {"broken", broken}}), FlaxError);
+  EXPECT_LT(seconds_since(start), 100.0);
+}
+
+// A member's prepare hook runs on its own thread: while member 0 is still in its hook (it waits
+// there until the portfolio's stop), member 1 runs and wins. Were the hooks run before the
+// members start, member 0's would never see the stop and the test would fail on its bound.
+TEST(Portfolio, APrepareHookDelaysOnlyItsOwnMember) {
+  const LiftedTask task = reference_task("10x10_easy", 1);
+  MethodOptions pure;
+  pure.method = Method::kPure;
+  pure.time_limit = 300;
+  bool saw_stop = false;
+  PortfolioMember waiting{"waiting", pure};
+  waiting.prepare = [&saw_stop](MethodOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    while (!options.stop.stop_requested() && seconds_since(start) < 100.0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    saw_stop = options.stop.stop_requested();
+  };
+  MethodOptions lama = pure;
+  lama.engine = "lama-first";
+  const PortfolioResult result = run_portfolio(task, {waiting, {"fast", lama}});
+  EXPECT_TRUE(saw_stop);
+  ASSERT_EQ(result.winner, std::optional<size_t>(1));
+  ASSERT_TRUE(result.result.plan.has_value());
+  EXPECT_TRUE(validate(task, *result.result.plan).valid);
+  EXPECT_TRUE(result.members[0].stopped);
+}
+
+// What a hook sets is what its member runs with, and what it throws is the call's error, with one
+// member or several.
+TEST(Portfolio, APrepareHookSetsItsMembersOptionsAndItsErrorIsTheCalls) {
+  const LiftedTask task = reference_task("10x10_easy", 1);
+  MethodOptions pure;
+  pure.method = Method::kPure;
+  pure.time_limit = 300;
+  PortfolioMember limited{"limited", pure};
+  limited.prepare = [](MethodOptions& options) { options.node_limit = 1; };
+  const PortfolioResult one = run_portfolio(task, {limited});
+  EXPECT_FALSE(one.result.plan.has_value());
+  EXPECT_EQ(one.result.status, SearchStatus::kNodeLimit);
+  PortfolioMember failing{"failing", pure};
+  failing.prepare = [](MethodOptions&) {
+    throw FlaxError(ExitCode::kBadInput, "model.json: bad model file");
+  };
+  EXPECT_THROW(run_portfolio(task, {failing}), FlaxError);
+  MethodOptions slow = pure;
+  slow.engine = "astar-blind";
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW(run_portfolio(task, {{"slow", slow}, failing}), FlaxError);
   EXPECT_LT(seconds_since(start), 100.0);
 }
 
