@@ -151,11 +151,16 @@ flax_room(search USES ground base LINKS Threads::Threads)
 flax_room(plan USES pddl)
 flax_room(learn USES pddl jsonio LINKS Eigen3::Eigen nlohmann_json::nlohmann_json)
 flax_room(rules USES pddl jsonio LINKS nlohmann_json::nlohmann_json)
-flax_room(mazenamo USES pddl plan jsonio base LINKS PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+flax_room(mazenamo USES pddl plan jsonio base LINKS nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 flax_room(methods USES search plan learn rules jsonio LINKS Threads::Threads HEADERS run_record.hpp solve.hpp portfolio.hpp)
 flax_room(training USES methods learn mazenamo base jsonio)
 flax_room(domains USES training methods plan pddl base)
-flax_room(scene USES pddl plan methods mazenamo jsonio base LINKS PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+flax_room(scene USES pddl plan methods mazenamo jsonio base LINKS nlohmann_json::nlohmann_json)
+# The rooms that draw compile against cairo's headers but do not link it: libcairo and its 17
+# libraries are loaded on the first drawing (src/mazenamo/cairo_runtime.cpp), not at every start.
+foreach(drawing_room mazenamo scene)
+  target_include_directories(flax_${drawing_room} SYSTEM PRIVATE ${CAIRO_INCLUDE_DIRS})
+endforeach()
 flax_room(harness USES methods base jsonio LINKS nlohmann_json::nlohmann_json ZLIB::ZLIB HEADERS slurm.hpp)
 
 # The commit of the binary, for the record of every run (flax/run_record.hpp, build_commit()):

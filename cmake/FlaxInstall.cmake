@@ -29,17 +29,10 @@ set(flax_find_Threads::Threads "find_dependency(Threads)")
 set(flax_pc_Threads::Threads "")  # -pthread in Libs
 set(flax_find_ZLIB::ZLIB "find_dependency(ZLIB)")
 set(flax_pc_ZLIB::ZLIB "zlib")
-set(flax_find_PkgConfig::CAIRO [=[
-find_dependency(PkgConfig)
-if(NOT TARGET PkgConfig::CAIRO)
-  pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
-  if(NOT TARGET PkgConfig::CAIRO)
-    set(Flax_FOUND FALSE)
-    set(Flax_NOT_FOUND_MESSAGE "Flax needs cairo, found by pkg-config (Debian: libcairo2-dev)")
-    return()
-  endif()
-endif()]=])
-set(flax_pc_PkgConfig::CAIRO "cairo")
+# The drawing rooms load libcairo at run time (src/mazenamo/cairo_runtime.cpp): dlopen, in libc
+# since glibc 2.34, in libdl before (-ldl in flax.pc either way).
+set(flax_find_dl "")
+set(flax_pc_dl "")
 set(FLAX_FIND_DEPENDENCIES "")
 set(FLAX_PC_REQUIRES "")
 set(third_party ${FLAX_THIRD_PARTY})
@@ -100,11 +93,13 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${FLAX_PACKAGE_MAINTAINER}")
-# The run-time libraries of the command, as dpkg-shlibdeps reads them from the binary.
+# The run-time libraries of the command, as dpkg-shlibdeps reads them from the binary, and
+# libcairo, which the binary loads only when it draws (dpkg-shlibdeps cannot see it).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libcairo2 (>= 1.16)")
 # What a program built against the static libraries and headers needs (FlaxConfig.cmake, flax.pc).
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
-    "g++ (>= 4:12), cmake (>= 3.25), pkg-config, libfmt-dev, libeigen3-dev, nlohmann-json3-dev, libcairo2-dev")
+    "g++ (>= 4:12), cmake (>= 3.25), pkg-config, libfmt-dev, libeigen3-dev, nlohmann-json3-dev")
 # CPack puts the summary first and indents these lines as the extended description.
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
 "Flax implements \"Fast Task Planning with Neuro-Symbolic Relaxation\": a graph neural

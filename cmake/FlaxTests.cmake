@@ -30,6 +30,14 @@ foreach(dir ${FLAX_TEST_DIRS})
       else()
         target_link_libraries(test_${room} PRIVATE flax::flax GTest::gtest GTest::gtest_main)
       endif()
+      # Tests that read pictures back call cairo themselves (the library loads it at run time).
+      foreach(source IN LISTS room_sources)
+        file(STRINGS ${source} cairo_include REGEX "#include <cairo")
+        if(cairo_include)
+          target_link_libraries(test_${room} PRIVATE PkgConfig::CAIRO)
+          break()
+        endif()
+      endforeach()
       # tests/data is in the repository; ../shared may be absent (tests/test_data.hpp).
       target_compile_definitions(test_${room} PRIVATE
         FLAX_SHARED_DIR="${FLAX_SHARED_DIR}" FLAX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -66,6 +66,13 @@ problem=$data/examples/mazenamo_10x10.pddl
 /usr/bin/flax validate "$domain" "$problem" "$work/plan.txt" > "$work/validate.txt" 2>&1 ||
   { cat "$work/validate.txt" >&2; fail "the installed plan does not validate"; }
 echo "plan of $(grep -c '^(' "$work/plan.txt") steps, validated"
+# Drawing loads libcairo at run time (src/mazenamo/cairo_runtime.cpp), through the Depends above.
+/usr/bin/flax render "$problem" --out "$work/example.png" > "$work/render.log" 2>&1 ||
+  { cat "$work/render.log" >&2; fail "/usr/bin/flax render failed"; }
+[ "$(head -c 8 "$work/example.png" | od -An -tx1 | tr -d ' ')" = "89504e470d0a1a0a" ] ||
+  fail "/usr/bin/flax render wrote no PNG"
+echo "$depends" | grep -q "libcairo2" || fail "the package does not depend on libcairo2"
+echo "rendered the example with the installed libcairo"
 # It must plan with the installed model: the package's files are root's to change here, and the
 # model is put back right after.
 model=$data/models/mazenamo.json
