@@ -87,18 +87,18 @@ class MethodRun {
         ploi_phase(budget_);
         break;
       case Method::kPloiComp:
-        if (!ploi_phase(boundary(options_.step2_fraction)) && !done_) complement_phase();
+        if (!ploi_phase(boundary(options_.step2_fraction)) && !finished()) complement_phase();
         break;
       case Method::kPloiRelax:
-        if (!ploi_phase(boundary(options_.step1_fraction)) && !done_) {
-          if (relax_phase(boundary(options_.step2_fraction)) || done_) break;
+        if (!ploi_phase(boundary(options_.step1_fraction)) && !finished()) {
+          if (relax_phase(boundary(options_.step2_fraction)) || finished()) break;
           if (rough_plan_failed_ && !options_.fallback) break;
           final_attempt(StepKind::kEnhanced, set_ids(), {});
         }
         break;
       case Method::kFlax:
-        if (!ploi_phase(boundary(options_.step1_fraction)) && !done_) {
-          if (relax_phase(boundary(options_.step2_fraction)) || done_) break;
+        if (!ploi_phase(boundary(options_.step1_fraction)) && !finished()) {
+          if (relax_phase(boundary(options_.step2_fraction)) || finished()) break;
           if (rough_plan_failed_ && !options_.fallback) break;
           complement_phase();
         }
@@ -244,6 +244,11 @@ class MethodRun {
     grounded.stats.seconds += exploration_seconds;
     return grounded;
   }
+
+  // Nothing left to do: a plan or a proof ended the call, or its budget is spent (its deadline
+  // passed, or a portfolio's stop arrived: the later steps would only set up work they cannot
+  // start, which a stopped member must not make the winner wait for).
+  bool finished() const { return done_ || budget_.expired(); }
 
   bool record(StepReport report, SolveResult& outcome) {
     report.seconds = elapsed() - report.started_at;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <stop_token>
 #include <string>
 
 #include "flax/errors.hpp"
@@ -253,6 +254,27 @@ TEST(Methods, BudgetIsHonoured) {
     }
     // Generous against a loaded machine and sanitizer builds; the contract is a few ms.
     EXPECT_LT(took, 0.3 + 1.0) << to_string(m);
+  }
+}
+
+// A call whose stop has come (a portfolio's winner was found) sets up no further step: before,
+// a stopped flax member went on to build the relaxed task, apply the complementary rules and
+// start two more groundings that could only time out, and the winner waited for that.
+TEST(Methods, AStoppedCallStartsNoFurtherStep) {
+  LiftedTask task = expert_task_0();
+  for (Method m : all_methods()) {
+    MethodOptions options = options_for(m);
+    options.scorer = scorer({});
+    options.time_limit = 60;
+    std::stop_source stop;
+    stop.request_stop();
+    options.stop = stop.get_token();
+    const MethodResult result = run_method(task, options);
+    EXPECT_EQ(result.status, SearchStatus::kTimeLimit) << to_string(m);
+    EXPECT_FALSE(result.plan.has_value()) << to_string(m);
+    // pure's one attempt on the full task still records its (stopped) step; the pruning methods
+    // stop before their first.
+    EXPECT_EQ(result.steps.size(), m == Method::kPure ? 1u : 0u) << to_string(m);
   }
 }
 
