@@ -94,6 +94,15 @@ struct MethodOptions {
   // How every attempt grounds its task (flax/solve.hpp): by default the full task, unless its
   // exploration finds more than auto_full_below action instances.
   GroundingPolicy grounding{.mode = GroundingMode::kAuto};
+  // flax only (the paper's baselines stay as published): before scoring, a short attempt on the
+  // full task, at most probe_nodes expansions and probe_share of B, for tasks of at most
+  // probe_max_objects objects (docs/methods.md, "The probe"). Where the full task is easy,
+  // pruning can only cost time: on the 10x10 reference suites a pruned subtask that is
+  // unsolvable but too large to prove so took whole slices while the full task needed a few
+  // hundred expansions. probe_nodes = 0 is the paper's Flax (`flax plan --probe-nodes 0`).
+  int64_t probe_nodes = 3000;
+  double probe_share = 0.04;
+  int probe_max_objects = 300;
 };
 
 // One planning attempt (one solve()), in the order they ran. AddedObject and StepKind are the

@@ -6,7 +6,8 @@
 // time); then `pure` with the other satisficing engine (gbfs-ff, or lama-first when the chosen
 // engine is gbfs-ff; none when the chosen engine is optimal, astar-*); then, for a learned method, the same method with a second importance
 // schedule (threshold 0.5, decay 0.7: larger sets sooner). N members at most, and never two
-// alike, so N above the number of distinct members runs that many.
+// alike, so N above the number of distinct members runs that many. With a pure member, no
+// member probes (MethodOptions::probe_nodes = 0): the pure member is the probe.
 //
 // Contract:
 // - Every member is its prepare hook, if any, then run_method() (flax/methods.hpp) with the stop

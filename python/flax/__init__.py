@@ -322,7 +322,8 @@ def plan(domain: Union[Source, Task], problem: Optional[Source] = None,
          method: Optional[str] = None, time_limit=5, seed: int = 0,
          engine: Optional[str] = None, memory_limit=None, model: Optional[Source] = None, *,
          node_limit: Optional[int] = None, relax_rules: Optional[Source] = None,
-         comp_rules: Optional[Source] = None, fallback: bool = True) -> PlanResult:
+         comp_rules: Optional[Source] = None, fallback: bool = True,
+         probe_nodes: Optional[int] = None) -> PlanResult:
     """Plans on a task, as `flax plan DOMAIN PROBLEM` does, and returns a PlanResult.
 
     method       "flax", "ploi", "ploi+comp", "ploi+relax" or "pure" (docs/methods.md); None:
@@ -339,6 +340,8 @@ def plan(domain: Union[Source, Task], problem: Optional[Source] = None,
     node_limit   expansions per attempt (status NODE_LIMIT when reached)
     relax_rules, comp_rules  rule files (default: data/rules/DOMAIN_*.json)
     fallback     False: paper-faithful, never fall back to the full task
+    probe_nodes  flax: first try the full task for at most this many expansions on tasks of at
+                 most 300 objects (None: the default, 3000; 0: no probe, the paper's Flax)
 
     The GIL is released while planning. Raises UsageError for a bad argument or a method whose
     model or rules the domain does not ship, ParseError/UnsupportedError/BadInputError for bad
@@ -350,6 +353,9 @@ def plan(domain: Union[Source, Task], problem: Optional[Source] = None,
     if node_limit is not None and (isinstance(node_limit, bool) or not isinstance(node_limit, int)
                                    or node_limit < 0):
         raise _usage(f"node_limit {_shown(node_limit)}: expected a non-negative integer")
+    if probe_nodes is not None and (isinstance(probe_nodes, bool)
+                                    or not isinstance(probe_nodes, int) or probe_nodes < 0):
+        raise _usage(f"probe_nodes {_shown(probe_nodes)}: expected a non-negative integer")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise _usage(f"seed {_shown(seed)}: expected a non-negative integer")
     if method is not None and method not in _flax.methods():
@@ -359,7 +365,8 @@ def plan(domain: Union[Source, Task], problem: Optional[Source] = None,
     raw = _flax.plan(task, method or "", engine or _flax.default_engine(), remaining, megabytes,
                      node_limit or 0, seed, _path_or_empty(model, "model"),
                      _path_or_empty(relax_rules, "relax_rules"),
-                     _path_or_empty(comp_rules, "comp_rules"), bool(fallback))
+                     _path_or_empty(comp_rules, "comp_rules"), bool(fallback),
+                     _flax.default_probe_nodes() if probe_nodes is None else probe_nodes)
     raw_plan = raw["plan"]
     result_plan = None
     if raw_plan is not None:

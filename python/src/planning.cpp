@@ -80,6 +80,7 @@ struct PlanArgs {
   int seed = 0;
   std::string model, relax_rules, comp_rules;
   bool fallback = true;
+  int64_t probe_nodes = MethodOptions{}.probe_nodes;
 };
 
 // What the method needs besides the task, resolved as `flax plan` resolves it: explicit files
@@ -125,6 +126,7 @@ PlanRun run_plan(const LiftedTask& task, const PlanArgs& args) {
   options.memory_limit_mb = args.memory_limit_mb;
   options.node_limit = args.node_limit;
   options.fallback = args.fallback;
+  options.probe_nodes = args.probe_nodes;
   options.model = run.inputs.model ? &*run.inputs.model : nullptr;
   options.relaxation_rules = run.inputs.relaxation ? &*run.inputs.relaxation : nullptr;
   options.complementary_rules = run.inputs.complementary ? &*run.inputs.complementary : nullptr;
@@ -500,7 +502,7 @@ void bind_planning(py::module_& m) {
       [](const TaskHandle& task, const std::string& method, const std::string& engine,
          std::optional<double> time_limit, int64_t memory_limit_mb, int64_t node_limit, int seed,
          const std::string& model, const std::string& relax_rules, const std::string& comp_rules,
-         bool fallback) {
+         bool fallback, int64_t probe_nodes) {
         PlanArgs args;
         args.method = method;
         args.engine = engine;
@@ -512,11 +514,12 @@ void bind_planning(py::module_& m) {
         args.relax_rules = relax_rules;
         args.comp_rules = comp_rules;
         args.fallback = fallback;
+        args.probe_nodes = probe_nodes;
         return plan_binding(task, args);
       },
       py::arg("task"), py::arg("method"), py::arg("engine"), py::arg("time_limit"),
       py::arg("memory_limit_mb"), py::arg("node_limit"), py::arg("seed"), py::arg("model"),
-      py::arg("relax_rules"), py::arg("comp_rules"), py::arg("fallback"),
+      py::arg("relax_rules"), py::arg("comp_rules"), py::arg("fallback"), py::arg("probe_nodes"),
       "Runs a method on a task with the GIL released; returns a dict (see flax.plan).");
   m.def("validate", &validate_binding, py::arg("task"), py::arg("plan_text"), py::arg("plan_label"),
         "Validates an IPC plan; a None text reads the file it names.");
@@ -525,6 +528,7 @@ void bind_planning(py::module_& m) {
   m.def("methods", &method_names);
   m.def("engines", &search_engines);
   m.def("default_engine", [] { return std::string(kDefaultEngine); });
+  m.def("default_probe_nodes", [] { return MethodOptions{}.probe_nodes; });
 }
 
 }  // namespace flax::python

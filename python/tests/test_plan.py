@@ -11,7 +11,8 @@ from common import (COURIER_DOMAIN, COURIER_PROBLEM, COURIER_UNSOLVABLE, DOMAIN,
 class PlanExample(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.result = flax.plan(str(DOMAIN), str(PROBLEM_10), time_limit=30)
+        cls.result = flax.plan(str(DOMAIN), str(PROBLEM_10), time_limit=30, probe_nodes=0)
+        cls.probed = flax.plan(str(DOMAIN), str(PROBLEM_10), time_limit=30)
 
     def test_solved_with_the_shipped_model(self):
         r = self.result
@@ -42,6 +43,19 @@ class PlanExample(unittest.TestCase):
         check = flax.validate(DOMAIN, PROBLEM_10, self.result)
         self.assertTrue(check.valid, check.message)
         self.assertEqual(check.cost, self.result.cost)
+
+    def test_the_probe_solves_the_small_example_on_the_full_task(self):
+        # The default probe: the 10x10 example's full task needs far fewer than 3000 expansions.
+        r = self.probed
+        self.assertIs(r.status, flax.Status.SOLVED)
+        self.assertEqual([s.step for s in r.steps], ["full"])
+        self.assertEqual(r.steps[0].objects, r.objects_total)
+        self.assertTrue(flax.validate(DOMAIN, PROBLEM_10, r).valid)
+
+    def test_probe_nodes_must_be_a_count(self):
+        for bad in (-1, 1.5, True, "3"):
+            with self.assertRaises(flax.UsageError):
+                flax.plan(str(DOMAIN), str(PROBLEM_10), probe_nodes=bad)
 
     def test_per_step_statistics(self):
         r = self.result
@@ -80,9 +94,10 @@ class PlanExample(unittest.TestCase):
         self.assertEqual(run.stdout, self.result.plan.text)
 
     def test_deterministic(self):
-        again = flax.plan(DOMAIN, PROBLEM_10, time_limit=30)
-        self.assertEqual(again.plan, self.result.plan)
-        self.assertEqual([s.objects for s in again.steps], [s.objects for s in self.result.steps])
+        for first, probe_nodes in ((self.result, 0), (self.probed, None)):
+            again = flax.plan(DOMAIN, PROBLEM_10, time_limit=30, probe_nodes=probe_nodes)
+            self.assertEqual(again.plan, first.plan)
+            self.assertEqual([s.objects for s in again.steps], [s.objects for s in first.steps])
 
 
 class PlanInputs(unittest.TestCase):

@@ -61,6 +61,7 @@ struct PlanOptions {
   std::string relax_rules;
   std::string comp_rules;
   bool no_fallback = false;
+  int64_t probe_nodes = MethodOptions{}.probe_nodes;  // flax's probe of the full task; 0: none
   bool explain = false;
   // 1 (the default): the method alone, deterministic; 0: default_threads(), the machine's cores.
   int threads = 1;
@@ -145,6 +146,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.memory_limit_mb = options.memory_limit_mb;
   method_options.node_limit = options.node_limit;
   method_options.fallback = !options.no_fallback;
+  method_options.probe_nodes = options.probe_nodes;
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
   const int threads = options.threads > 0 ? options.threads : default_threads();
   std::vector<PortfolioMember> members = portfolio_members(method_options, threads);
@@ -554,6 +556,11 @@ std::function<int()> setup(CLI::App& app) {
                  "complementary rules (default: data/rules/DOMAIN_complementary_rules.json)");
   app.add_flag("--no-fallback", options->no_fallback,
                "paper-faithful: never fall back to the full task when a method would give up");
+  app.add_option("--probe-nodes", options->probe_nodes,
+                 "flax: first try the full task for at most this many expansions (and 4% of "
+                 "the budget) on tasks of at most 300 objects; 0: no probe, the paper's Flax "
+                 "(docs/methods.md, \"The probe\")")
+      ->check(CLI::Range(int64_t{0}, int64_t{1} << 40));
   app.add_option("--threads", options->threads,
                  "portfolio members run at once, one thread each (default 1: the method alone, "
                  "deterministic; 0: the machine's cores): the method, pure, pure with the other "

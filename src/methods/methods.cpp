@@ -97,6 +97,7 @@ class MethodRun {
         }
         break;
       case Method::kFlax:
+        if (probe()) break;
         if (!ploi_phase(boundary(options_.step1_fraction)) && !finished()) {
           if (relax_phase(boundary(options_.step2_fraction)) || finished()) break;
           if (rough_plan_failed_ && !options_.fallback) break;
@@ -135,6 +136,10 @@ class MethodRun {
     search.engine = options_.engine;
     search.memory_limit_mb = options_.memory_limit_mb;
     search.node_limit = options_.node_limit;
+    if (probing_) {
+      search.node_limit = search.node_limit > 0 ? std::min(search.node_limit, options_.probe_nodes)
+                                                : options_.probe_nodes;
+    }
     return search;
   }
 
@@ -279,7 +284,22 @@ class MethodRun {
 
   void attempt_full(StepKind step) {
     std::fill(in_set_.begin(), in_set_.end(), 1);
-    attempt(step, set_ids(), budget_, {}, std::nullopt);
+    attempt(step, set_ids(), probing_ ? boundary(options_.probe_share) : budget_, {},
+            std::nullopt);
+  }
+
+  // The probe (MethodOptions::probe_nodes): the full task, few expansions, before any scoring.
+  // Returns true when it ended the call (a plan, or the full task proved unsolvable).
+  bool probe() {
+    if (finished()) return true;
+    if (options_.probe_nodes <= 0 || task_.num_objects() > options_.probe_max_objects) {
+      return false;
+    }
+    probing_ = true;
+    attempt_full(StepKind::kFull);
+    probing_ = false;
+    std::fill(in_set_.begin(), in_set_.end(), 0);
+    return finished();
   }
 
   // PLOI: goal objects plus scores above a falling threshold, until `deadline`. Returns true when
@@ -387,6 +407,7 @@ class MethodRun {
   std::vector<double> scores_;
   double threshold_ = 0.0;
   bool done_ = false;
+  bool probing_ = false;  // the probe's attempt is running (its node limit applies)
   bool rough_plan_failed_ = false;
   std::vector<AddedObject> pending_added_;
   int restricted_attempts_ = 0;

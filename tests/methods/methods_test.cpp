@@ -61,6 +61,7 @@ MethodOptions options_for(Method method) {
   options.time_limit = 20.0;
   options.relaxation_rules = &relax_rules();
   options.complementary_rules = &comp_rules();
+  options.probe_nodes = 0;  // the pipeline's own steps (the probe has its tests below)
   return options;
 }
 
@@ -275,6 +276,50 @@ TEST(Methods, AStoppedCallStartsNoFurtherStep) {
     // pure's one attempt on the full task still records its (stopped) step; the pruning methods
     // stop before their first.
     EXPECT_EQ(result.steps.size(), m == Method::kPure ? 1u : 0u) << to_string(m);
+  }
+}
+
+// The probe (flax only): on a small task whose full search is short it is the only step; with a
+// node limit below what the full task needs it records its attempt and the pipeline follows; it
+// never runs for the paper's baselines, nor above its object bound.
+TEST(Methods, TheProbeSolvesAnEasyFullTaskBeforeAnyScoring) {
+  LiftedTask task = maze(kLightCorridor);
+  MethodOptions options = options_for(Method::kFlax);
+  int scored = 0;
+  options.scorer = [&scored](const LiftedTask& t) {
+    ++scored;
+    return std::vector<double>(t.num_objects(), 1.0);
+  };
+  options.probe_nodes = 3000;
+  const MethodResult probed = run_method(task, options);
+  ASSERT_EQ(probed.status, SearchStatus::kSolved);
+  ASSERT_EQ(probed.steps.size(), 1u);
+  EXPECT_EQ(probed.steps[0].step, StepKind::kFull);
+  EXPECT_EQ(probed.steps[0].objects, task.num_objects());
+  EXPECT_EQ(scored, 0) << "the GNN is not run when the probe solves the task";
+  EXPECT_TRUE(validate(task, *probed.plan).valid);
+
+  options.probe_nodes = 1;  // too few: the probe gives up, PLOI follows
+  const MethodResult after = run_method(task, options);
+  ASSERT_EQ(after.status, SearchStatus::kSolved);
+  ASSERT_GE(after.steps.size(), 2u);
+  EXPECT_EQ(after.steps[0].step, StepKind::kFull);
+  EXPECT_EQ(after.steps[0].status, SearchStatus::kNodeLimit);
+  EXPECT_EQ(after.steps[1].step, StepKind::kPloi);
+  EXPECT_EQ(scored, 1);
+
+  options.probe_max_objects = task.num_objects() - 1;  // above the bound: no probe
+  const MethodResult large = run_method(task, options);
+  ASSERT_FALSE(large.steps.empty());
+  EXPECT_EQ(large.steps[0].step, StepKind::kPloi);
+
+  for (Method m : {Method::kPloi, Method::kPloiComp, Method::kPloiRelax}) {
+    MethodOptions baseline = options_for(m);
+    baseline.scorer = scorer({});
+    baseline.probe_nodes = 3000;
+    const MethodResult result = run_method(task, baseline);
+    ASSERT_FALSE(result.steps.empty()) << to_string(m);
+    EXPECT_EQ(result.steps[0].step, StepKind::kPloi) << to_string(m);
   }
 }
 
