@@ -13,3 +13,9 @@ build/release/flax plan data/domains/mazenamo.pddl data/examples/mazenamo_10x10.
 echo
 echo "== flax validate: the plan against the full task"
 build/release/flax validate data/domains/mazenamo.pddl data/examples/mazenamo_10x10.pddl build/example.plan
+echo
+# The example is small enough for flax's probe of the full task to solve it; without the probe
+# the pruning pipeline itself plans it on a fraction of the objects (docs/methods.md).
+echo "== the same without the probe (--probe-nodes 0): the pruning steps, on the GNN's objects"
+build/release/flax plan data/domains/mazenamo.pddl data/examples/mazenamo_10x10.pddl \
+  --probe-nodes 0 --quiet > /dev/null

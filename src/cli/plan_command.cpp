@@ -343,8 +343,10 @@ void print_result(const PlanOptions& options, const PlanOutcome& outcome, int ob
   }
   auto step_text = [&](size_t i) {
     const StepReport& step = outcome.steps[i];
-    std::string where =
-        fmt::format("step {} of {} ({}", i + 1, outcome.steps.size(), to_string(step.step));
+    // flax's first step on the full task is its probe (MethodOptions::probe_nodes).
+    const bool probe = i == 0 && step.step == StepKind::kFull && outcome.method == "flax";
+    std::string where = fmt::format("step {} of {} ({}", i + 1, outcome.steps.size(),
+                                    probe ? "full, the probe" : to_string(step.step));
     if (step.threshold) where += fmt::format(", threshold {:.4f}", *step.threshold);
     return where + fmt::format(") with {} of {} objects kept", step.objects, objects_total);
   };
