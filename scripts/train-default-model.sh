@@ -10,7 +10,9 @@
 # generated (default): `flax mazenamo generate` with a fixed seed, keeping the first 200 easy
 #            10x10 mazes (build/default-model-data/easy), so the project regenerates its own data.
 # reference: ../shared/reference/mazenamo/10x10_train (200 tasks).
-# Labels: astar-lmcut (the engine of the shipped models), 120 s per task, cached in build/label-cache. 301 epochs per seed.
+# Labels: astar-lmcut (the engine of the shipped models, named here because `flax train`'s default
+# is now astar-auto, which may pick another optimal plan and so other objects), 120 s per task,
+# cached in build/label-cache. 301 epochs per seed.
 # Training is deterministic: the same labels give the same model file, byte for byte. (A label
 # that timed out on a slower or busier machine may succeed on another and change the set.)
 set -euo pipefail
@@ -38,5 +40,6 @@ for seed in ${SEEDS:-0 1 2}; do
   out="$root/data/models/mazenamo.json"
   [ "$seed" = 0 ] || out="$root/data/models/mazenamo_seed$seed.json"
   "$flax" train --domain "$domain" --problems "$problems" --out "$out" \
-    --seed "$seed" --epochs 301 --time-cap 120 --label-cache "$root/build/label-cache"
+    --seed "$seed" --epochs 301 --time-cap 120 --label-engine astar-lmcut \
+    --label-cache "$root/build/label-cache"
 done

@@ -31,6 +31,6 @@ for domain in ${DOMAINS:-sokomindplus difficultlogistics}; do
     [ "$seed" = 0 ] || out="data/models/${domain}_seed$seed.json"
     "$flax" train --domain "data/domains/$domain.pddl" --problems "$problems" \
       --out "$out" --seed "$seed" --epochs 301 --time-cap "$cap" --threads "$threads" \
-      --label-cache build/label-cache
+      --label-engine astar-lmcut --label-cache build/label-cache
   done
 done

@@ -52,6 +52,9 @@ struct SearchStats {
   // wall seconds spent inside heuristic evaluations (part of `seconds`).
   int64_t initial_h = -1;
   double heuristic_seconds = 0.0;
+  // A*: the name of the heuristic it searched with ("lmcut", "pdb", ...; astar-auto's choice);
+  // empty for the other engines.
+  std::string heuristic;
 };
 
 struct SearchResult {

@@ -28,7 +28,8 @@ namespace flax::training {
 //
 // Contract:
 // - A task is labelled by grounding and searching it with `engine` (an optimal engine:
-//   astar-lmcut by default, the engine of the shipped models; astar-lmcut-pdb is faster on MazeNamo) under
+//   astar-auto by default, which picks astar-cegar-pdb's projection or LM-cut per task from
+//   their initial values; the shipped models were labelled with astar-lmcut) under
 //   `time_cap_seconds`; tasks that run out of time (or memory) are skipped and counted, as are
 //   tasks proven unsolvable. The learn room never sees search: this module is the bridge.
 // - With a cache directory, each result (including a time-out, with the cap it had) is stored as
@@ -39,7 +40,7 @@ namespace flax::training {
 //   output does not depend on scheduling.
 
 struct LabelOptions {
-  std::string engine = "astar-lmcut";
+  std::string engine = "astar-auto";
   double time_cap_seconds = 120.0;
   int threads = 2;
   std::string cache_dir;  // empty: no cache
@@ -61,6 +62,7 @@ struct TaskLabel {
   double validate_seconds = 0.0;
   int64_t expansions = 0;
   int64_t operators = 0;
+  std::string heuristic;  // the heuristic A* searched with (astar-auto's choice); "" from the cache
 };
 
 // Labels one task (no cache).

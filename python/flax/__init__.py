@@ -332,7 +332,7 @@ def plan(domain: Union[Source, Task], problem: Optional[Source] = None,
     seed         which shipped model: 0 is data/models/DOMAIN.json, S > 0 DOMAIN_seedS.json
                  (the search itself is deterministic)
     engine       "bfws" (default), "lama-first", "gbfs-ff", "astar-lmcut", "astar-lmcut-pdb",
-                 "astar-cegar-pdb", "astar-blind", "astar-hmax" (engines() lists them)
+                 "astar-cegar-pdb", "astar-auto", "astar-blind", "astar-hmax" (engines() lists them)
     memory_limit resident memory of this process in MB (a number or "512M", "4G"); the search
                  stops with status MEMORY_LIMIT beyond it. None: no limit
     model        an importance model file (default: the shipped one, see seed)

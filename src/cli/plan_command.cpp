@@ -153,6 +153,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
     outcome.search.seconds += step.search.seconds;
     outcome.search.heuristic_seconds += step.search.heuristic_seconds;
     outcome.search.initial_h = step.search.initial_h;  // of the last task searched
+    outcome.search.heuristic = step.search.heuristic;
     outcome.search.state_bytes = step.search.state_bytes;
     if (result.status == SearchStatus::kUnsolvable || result.status == SearchStatus::kMemoryLimit) {
       outcome.detail = step.detail;
@@ -262,6 +263,7 @@ void print_statistics(const PlanOutcome& outcome, double total_seconds) {
   text += fmt::format(
       "expansions: {}\nevaluations: {}\ngenerated: {}\nsearch time: {:.3f} s\n", s.expansions,
       s.evaluations, s.generated, s.seconds);
+  if (!s.heuristic.empty()) text += fmt::format("heuristic: {}\n", s.heuristic);
   if (s.initial_h >= 0) text += fmt::format("initial h: {}\n", s.initial_h);
   if (s.heuristic_seconds > 0)
     text += fmt::format("heuristic time: {:.3f} s\n", s.heuristic_seconds);

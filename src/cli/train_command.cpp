@@ -6,7 +6,7 @@
 //   flax train --evaluate --domain D --problems DIR... [--model MODEL] [--limit 30]
 //              [--time-cap 10]
 //
-// Labels come from --label-engine (astar-lmcut by default) under the per-task time cap, on --threads threads; tasks that time
+// Labels come from --label-engine (astar-auto by default) under the per-task time cap, on --threads threads; tasks that time
 // out (or are unsolvable) are skipped and counted. Labels are cached per problem (keyed by a
 // hash of the domain and problem texts) in --label-cache, by default $XDG_CACHE_HOME/flax/labels
 // (~/.cache/flax/labels). Progress (labels, then one line per epoch with the train and
@@ -49,7 +49,7 @@ struct TrainCliOptions {
   int batch_size = 16;
   double learning_rate = 1e-3;
   double time_cap = -1;  // < 0: 120 s for training, 10 s for evaluation
-  std::string label_engine = "astar-lmcut";
+  std::string label_engine = "astar-auto";
   std::string label_cache;
   bool no_label_cache = false;
   int threads = 2;
@@ -91,9 +91,10 @@ LabelSet compute_labels(const TrainCliOptions& options, const std::vector<std::s
     const std::string split =
         label.from_cache
             ? std::string(", cached")
-            : fmt::format(": ground {:.2f} s ({} operators), search {:.2f} s (heuristic {:.2f} s, "
+            : fmt::format(": ground {:.2f} s ({} operators), search {:.2f} s (heuristic{} {:.2f} s, "
                           "{} expansions), validate {:.2f} s",
                           label.ground_seconds, label.operators, label.search_seconds,
+                          label.heuristic.empty() ? std::string() : " " + label.heuristic,
                           label.heuristic_seconds, label.expansions, label.validate_seconds);
     fmt::print(stderr, "label {}/{} {}: {}{} ({:.2f} s{})\n", done, files.size(),
                std::filesystem::path(file).filename().string(), to_string(label.status),
@@ -266,10 +267,12 @@ std::function<int()> setup(CLI::App& app) {
                  "with --evaluate)")
       ->transform(Duration());
   app.add_option("--label-engine", options->label_engine,
-                 "optimal engine of the labels: astar-lmcut (default, the shipped models'), "
-                 "astar-lmcut-pdb, astar-cegar-pdb (both faster on MazeNamo; docs/search.md), astar-hmax, "
-                 "astar-blind")
-      ->check(CLI::IsMember({"astar-lmcut", "astar-lmcut-pdb", "astar-cegar-pdb", "astar-hmax", "astar-blind"}));
+                 "optimal engine of the labels: astar-auto (default: astar-cegar-pdb's "
+                 "projection where it is at least LM-cut's value on the initial state, LM-cut "
+                 "elsewhere; docs/search.md), astar-lmcut (the shipped models'), "
+                 "astar-lmcut-pdb, astar-cegar-pdb, astar-hmax, astar-blind")
+      ->check(CLI::IsMember({"astar-auto", "astar-lmcut", "astar-lmcut-pdb", "astar-cegar-pdb",
+                             "astar-hmax", "astar-blind"}));
   app.add_option("--label-cache", options->label_cache,
                  "label cache directory (default $XDG_CACHE_HOME/flax/labels)");
   app.add_flag("--no-label-cache", options->no_label_cache, "neither read nor write label caches");

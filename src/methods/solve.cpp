@@ -89,6 +89,10 @@ void add_search_stats(const SearchStats& round, SearchStats& total) {
   total.seconds += round.seconds;
   total.peak_memory_kb = std::max(total.peak_memory_kb, round.peak_memory_kb);
   total.state_bytes = round.state_bytes;
+  total.heuristic_seconds += round.heuristic_seconds;
+  // Of the last task searched.
+  if (round.initial_h >= 0) total.initial_h = round.initial_h;
+  if (!round.heuristic.empty()) total.heuristic = round.heuristic;
 }
 
 // The exhaustive check first (when on), then the engine if the check could not decide; the
@@ -128,9 +132,12 @@ SearchResult search_task(const GroundTask& task, const SearchOptions& options,
     return checked;
   }
   SearchResult searched = run_search(task, options);
-  const int64_t registered = searched.stats.registered_states;
+  // The check's effort counts; the states, the initial value and the heuristic are the engine's.
+  const SearchStats engine = searched.stats;
   add_search_stats(checked.stats, searched.stats);
-  searched.stats.registered_states = registered;
+  searched.stats.registered_states = engine.registered_states;
+  searched.stats.initial_h = engine.initial_h;
+  searched.stats.heuristic = engine.heuristic;
   return searched;
 }
 

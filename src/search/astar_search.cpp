@@ -12,6 +12,7 @@ SearchResult astar_search_unguarded(const GroundTask& task, Heuristic& heuristic
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   SearchResult result;
+  result.stats.heuristic = heuristic.name();
   StateSpace space(task, limits.deadline);
   LimitChecker checker(limits);
   auto finish = [&](SearchResult r) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "flax/deadline.hpp"
 #include "flax/ground_task.hpp"
 
 namespace flax::search {
@@ -82,10 +83,12 @@ std::unique_ptr<Heuristic> make_lmcut_pdb(const GroundTask& task,
 // Admissible and consistent for every pattern; kDeadEnd only where the projection proves it.
 inline constexpr int64_t kDefaultRefinedPdbStates = 50000;
 inline constexpr int kDefaultPdbRefinements = 20;
+// With a deadline, the refinement polls it and throws SetupTimeUp (setup_poller.hpp) once it
+// has passed.
 std::unique_ptr<Heuristic> make_refined_pdb(
     const GroundTask& task, CostType cost_type = CostType::kNormal,
     int64_t base_states = kDefaultLmCutPdbStates, int64_t max_states = kDefaultRefinedPdbStates,
-    int max_refinements = kDefaultPdbRefinements);
+    int max_refinements = kDefaultPdbRefinements, const Deadline* deadline = nullptr);
 // LAMA's landmark count: RHW-style landmarks and orderings from the relaxed planning graph,
 // reached-landmark tracking along paths, preferred operators that achieve needed landmarks
 // (falling back to relaxed-plan operators). It counts landmarks, so reads no operator cost.

@@ -332,11 +332,12 @@ std::unique_ptr<Heuristic> make(const GroundTask& task, CostType cost_type,
 // A projection's goal distances alone: one table lookup per state.
 class ProjectionHeuristic final : public Heuristic {
  public:
-  ProjectionHeuristic(const GroundTask& task, CostType cost_type, std::vector<int32_t> pattern)
-      : projection_(task, std::move(pattern)) {
+  ProjectionHeuristic(const GroundTask& task, CostType cost_type, std::vector<int32_t> pattern,
+                      const Deadline* deadline)
+      : projection_(task, std::move(pattern), deadline) {
     std::vector<int64_t> costs(task.operators.size());
     for (size_t o = 0; o < costs.size(); ++o) costs[o] = operator_cost(task.operators[o], cost_type);
-    distance_ = projection_.goal_distances(costs);
+    distance_ = projection_.goal_distances(costs, deadline);
   }
   std::string name() const override { return "pdb"; }
   int64_t evaluate(StateView state, StateId /*id*/, std::vector<int32_t>* /*preferred*/) override {
@@ -353,11 +354,11 @@ class ProjectionHeuristic final : public Heuristic {
 
 std::unique_ptr<Heuristic> make_refined_pdb(const GroundTask& task, CostType cost_type,
                                             int64_t base_states, int64_t max_states,
-                                            int max_refinements) {
+                                            int max_refinements, const Deadline* deadline) {
   std::vector<int32_t> pattern =
       refine_pattern(task, select_pattern(task, std::max<int64_t>(base_states, 1)),
-                     std::max<int64_t>(max_states, 1), max_refinements);
-  return std::make_unique<ProjectionHeuristic>(task, cost_type, std::move(pattern));
+                     std::max<int64_t>(max_states, 1), max_refinements, deadline);
+  return std::make_unique<ProjectionHeuristic>(task, cost_type, std::move(pattern), deadline);
 }
 
 std::unique_ptr<Heuristic> make_lmcut(const GroundTask& task, CostType cost_type) {

@@ -6,6 +6,8 @@
 #include <map>
 #include <utility>
 
+#include "search/setup_poller.hpp"
+
 namespace flax::search {
 
 std::vector<int32_t> select_pattern(const GroundTask& task, int64_t max_states) {
@@ -89,8 +91,19 @@ void for_each_state(const std::vector<int32_t>& fixed, const std::vector<int32_t
 
 }  // namespace
 
-Projection::Projection(const GroundTask& task, std::vector<int32_t> pattern)
+// The deadline a poller watches: the given one, or one that never expires.
+static const Deadline& or_never(const Deadline* deadline) {
+  static const Deadline never;
+  return deadline ? *deadline : never;
+}
+
+Projection::Projection(const GroundTask& task, std::vector<int32_t> pattern,
+                       const Deadline* deadline)
     : pattern_(std::move(pattern)) {
+  // Every 2^4-th operator or abstract operator reads the clock: each visits at most
+  // num_states_ abstract states (50,000 for astar-cegar-pdb), so a poll comes every few ms.
+  SetupPoller poll(or_never(deadline), 4);
+  poll.check();
   const size_t k = pattern_.size();
   std::vector<int32_t> position(task.num_variables(), -1);
   std::vector<int32_t> domain(k);
@@ -106,6 +119,7 @@ Projection::Projection(const GroundTask& task, std::vector<int32_t> pattern)
   // precondition are no change and dropped).
   std::map<std::pair<Facts, Facts>, std::vector<int32_t>> merged;
   for (int32_t o = 0; o < task.num_operators(); ++o) {
+    poll();
     const GroundOperator& op = task.operators[o];
     Facts pre, eff;
     for (const FactPair& p : op.preconditions) {
@@ -134,6 +148,7 @@ Projection::Projection(const GroundTask& task, std::vector<int32_t> pattern)
   std::vector<int32_t> fixed(k);
   auto transitions = [&](const std::function<void(int64_t, int64_t, int32_t)>& visit) {
     for (size_t a = 0; a < keys.size(); ++a) {
+      poll();
       const Facts& pre = keys[a].first;
       const Facts& eff = keys[a].second;
       std::fill(fixed.begin(), fixed.end(), -1);
@@ -180,7 +195,10 @@ void Projection::abstract_costs(std::span<const int64_t> op_costs, std::vector<i
   }
 }
 
-std::vector<int64_t> Projection::goal_distances(std::span<const int64_t> op_costs) const {
+std::vector<int64_t> Projection::goal_distances(std::span<const int64_t> op_costs,
+                                                const Deadline* deadline) const {
+  SetupPoller poll(or_never(deadline), 10);
+  poll.check();
   std::vector<int64_t> cost;
   abstract_costs(op_costs, cost);
   // Backward edges from the forward ones.
@@ -211,6 +229,7 @@ std::vector<int64_t> Projection::goal_distances(std::span<const int64_t> op_cost
   }
   std::make_heap(heap.begin(), heap.end(), std::greater<>());
   while (!heap.empty()) {
+    poll();
     std::pop_heap(heap.begin(), heap.end(), std::greater<>());
     const auto [d, s] = heap.back();
     heap.pop_back();
@@ -290,7 +309,9 @@ std::vector<int32_t> Projection::step_operators(const std::vector<int64_t>& dist
 }
 
 std::vector<int32_t> refine_pattern(const GroundTask& task, std::vector<int32_t> pattern,
-                                    int64_t max_states, int max_refinements) {
+                                    int64_t max_states, int max_refinements,
+                                    const Deadline* deadline) {
+  SetupPoller poll(or_never(deadline), 6);
   constexpr int64_t kMaxRefinedTransitions = int64_t{1} << 24;
   const int32_t vars = task.num_variables();
   std::vector<char> in(vars, 0), skipped(vars, 0);
@@ -339,6 +360,7 @@ std::vector<int32_t> refine_pattern(const GroundTask& task, std::vector<int32_t>
     const int64_t new_states = states * task.variables[v].domain_size();
     int64_t total = 0;
     for (const GroundOperator& op : task.operators) {
+      poll();
       bool changes = false;
       for (const FactPair& e : op.effects) changes = changes || in[e.var] || e.var == v;
       if (!changes) continue;
@@ -353,8 +375,9 @@ std::vector<int32_t> refine_pattern(const GroundTask& task, std::vector<int32_t>
   };
   for (int round = 0; round < max_refinements; ++round) {
     std::sort(pattern.begin(), pattern.end());
-    const Projection projection(task, pattern);
-    const std::vector<int64_t> distances = projection.goal_distances(costs);
+    poll.check();
+    const Projection projection(task, pattern, deadline);
+    const std::vector<int64_t> distances = projection.goal_distances(costs, deadline);
     const int64_t start = projection.abstract_state(task.initial_state);
     if (distances[static_cast<size_t>(start)] == kNoPath) break;
     const std::vector<int64_t> path = projection.abstract_path(distances, costs, start);

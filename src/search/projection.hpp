@@ -20,6 +20,7 @@
 #include <span>
 #include <vector>
 
+#include "flax/deadline.hpp"
 #include "flax/ground_task.hpp"
 #include "search/heuristic.hpp"
 
@@ -44,13 +45,18 @@ std::vector<int32_t> select_pattern(const GroundTask& task, int64_t max_states,
 // flaw's other variables are tried first), or after `max_refinements` projections. Deterministic: the
 // abstract plan follows the first optimal edge (abstract operator order) at each state, and
 // among a step's task operators the flaw is read from the one with fewest failed
-// preconditions (the first such). Sorted by variable.
+// preconditions (the first such). Sorted by variable. With a deadline, building and solving
+// each projection polls it (SetupPoller, setup_poller.hpp) and throws SetupTimeUp once it has
+// passed, so run_search() reports a time limit instead of finishing the refinement.
 std::vector<int32_t> refine_pattern(const GroundTask& task, std::vector<int32_t> pattern,
-                                    int64_t max_states, int max_refinements);
+                                    int64_t max_states, int max_refinements,
+                                    const Deadline* deadline = nullptr);
 
 class Projection {
  public:
-  Projection(const GroundTask& task, std::vector<int32_t> pattern);
+  // With a deadline the construction polls it and throws SetupTimeUp once it has passed.
+  Projection(const GroundTask& task, std::vector<int32_t> pattern,
+             const Deadline* deadline = nullptr);
 
   const std::vector<int32_t>& pattern() const { return pattern_; }
   int64_t num_states() const { return num_states_; }
@@ -78,7 +84,9 @@ class Projection {
                                       int64_t t) const;
   bool is_goal_state(int64_t s) const { return is_goal_[static_cast<size_t>(s)] != 0; }
 
-  std::vector<int64_t> goal_distances(std::span<const int64_t> op_costs) const;
+  // With a deadline: polled, SetupTimeUp once it has passed.
+  std::vector<int64_t> goal_distances(std::span<const int64_t> op_costs,
+                                      const Deadline* deadline = nullptr) const;
   // Per task operator: the least cost that keeps every finite distance of `distances` (from
   // goal_distances()) a lower bound, max(0, h(s) - h(t)) over the transitions s -> t of its
   // abstract operator; 0 for operators without one. At most the operator's cost.

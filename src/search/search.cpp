@@ -65,6 +65,30 @@ SearchResult astar_with(HeuristicFactory factory, const GroundTask& task, const 
   return search::astar_search(task, *heuristic, limits);
 }
 
+// astar-auto: A* with astar-cegar-pdb's projection where it is at least as strong as LM-cut on
+// the initial state, and with LM-cut elsewhere. Both are admissible, so either way the plan is
+// optimal; the choice reads only the two values (never the clock), so it is deterministic. A
+// projection's value is one table lookup and LM-cut's costs a pass over every operator (ms on
+// MazeNamo's 10^4 operators), so where the projection is no weaker at the start it is the
+// better bet; on planning-competition tasks a projection is usually far weaker and LM-cut is
+// kept. The deciding costs one refinement (bounded: 20 projections of at most 50,000 states)
+// and one LM-cut evaluation.
+SearchResult astar_auto(const GroundTask& task, const Limits& limits) {
+  auto pdb = search::make_refined_pdb(task, search::CostType::kNormal,
+                                      search::kDefaultLmCutPdbStates,
+                                      search::kDefaultRefinedPdbStates,
+                                      search::kDefaultPdbRefinements, &limits.deadline);
+  search::SetupPoller(limits.deadline).check();
+  auto lmcut = search::make_lmcut(task, search::CostType::kNormal);
+  search::SetupPoller(limits.deadline).check();
+  const int64_t h_pdb = pdb->evaluate(task.initial_state, 0, nullptr);
+  const int64_t h_lmcut = lmcut->evaluate(task.initial_state, 0, nullptr);
+  search::SetupPoller(limits.deadline).check();
+  // kDeadEnd is the largest value: a projection that proves the task unsolvable is chosen.
+  search::Heuristic& chosen = h_pdb >= h_lmcut ? *pdb : *lmcut;
+  return search::astar_search(task, chosen, limits);
+}
+
 using Engine = std::function<SearchResult(const GroundTask&, const Limits&)>;
 
 // The one list of engines, in the order --help and error messages name them.
@@ -83,10 +107,13 @@ const std::vector<std::pair<std::string, Engine>>& engines() {
        }},
       {"astar-cegar-pdb",
        [](const GroundTask& t, const Limits& l) {
-         return astar_with([](const GroundTask& task, search::CostType c) {
-           return search::make_refined_pdb(task, c);
-         }, t, l);
+         auto heuristic = search::make_refined_pdb(
+             t, search::CostType::kNormal, search::kDefaultLmCutPdbStates,
+             search::kDefaultRefinedPdbStates, search::kDefaultPdbRefinements, &l.deadline);
+         search::SetupPoller(l.deadline).check();
+         return search::astar_search(t, *heuristic, l);
        }},
+      {"astar-auto", astar_auto},
       {"astar-blind",
        [](const GroundTask& t, const Limits& l) { return astar_with(search::make_blind, t, l); }},
       {"astar-hmax",

@@ -159,6 +159,7 @@ TaskLabel label_task(const LiftedTask& task, const LabelOptions& options) {
   label.ground_seconds = result.grounding.seconds;
   label.search_seconds = result.search.seconds;
   label.heuristic_seconds = result.search.heuristic_seconds;
+  label.heuristic = result.search.heuristic;
   label.validate_seconds = result.validate_seconds;
   label.expansions = result.search.expansions;
   label.operators = result.grounding.operators;

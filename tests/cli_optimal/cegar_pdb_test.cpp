@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "flax/pddl.hpp"
 #include "flax/search.hpp"
@@ -66,6 +67,54 @@ TEST(CegarPdb, DeterministicPlan) {
   EXPECT_TRUE(*a.plan == *b.plan);
   EXPECT_EQ(a.search.expansions, b.search.expansions);
   EXPECT_EQ(a.search.evaluations, b.search.evaluations);
+}
+
+// astar-auto (the default label engine): the refined projection where its initial value is at
+// least LM-cut's, LM-cut elsewhere. On the easy MazeNamo tasks it takes the projection and does
+// astar-cegar-pdb's search exactly; on woodworking and elevators (action costs, where one
+// projection is far below LM-cut) it keeps LM-cut and does astar-lmcut's search exactly; on
+// gripper the refinement reaches the optimal cost at the start and the projection is taken.
+// Every plan has the optimal cost.
+TEST(AutoEngine, PicksTheProjectionOrLmCutFromTheInitialValues) {
+  const Pinned pinned[] = {{0, 12, 15, 14}, {2, 27, 780, 403}, {8, 22, 130, 127}};
+  for (const Pinned& p : pinned) {
+    const SolveResult result = solve_easy(p.problem, "astar-auto");
+    ASSERT_EQ(result.status, SearchStatus::kSolved) << "problem " << p.problem;
+    ASSERT_TRUE(result.plan_on_full.has_value()) << result.invalid_reason;
+    EXPECT_EQ(result.search.heuristic, "pdb") << "problem " << p.problem;
+    EXPECT_EQ(result.cost, p.optimal_cost) << "problem " << p.problem;
+    EXPECT_EQ(result.search.expansions, p.expansions) << "problem " << p.problem;
+  }
+  struct Ipc {
+    std::string problem;
+    const char* heuristic;
+  };
+  const Ipc ipc[] = {{"woodworking-opt08-strips/p01.pddl", "lmcut"},
+                     {"woodworking-opt08-strips/p02.pddl", "lmcut"},
+                     {"elevators-opt08-strips/p01.pddl", "lmcut"},
+                     {"gripper/prob01.pddl", "pdb"}};
+  const std::vector<testing::IpcTask> table = testing::data_ipc_tasks();
+  for (const Ipc& want : ipc) {
+    const testing::IpcTask* entry = nullptr;
+    for (const testing::IpcTask& task : table) {
+      if (task.problem_file == want.problem) entry = &task;
+    }
+    ASSERT_NE(entry, nullptr) << want.problem;
+    const LiftedTask task = load_task(entry->domain_path(), entry->problem_path());
+    SearchOptions options;
+    options.node_limit = 100000;
+    options.engine = "astar-auto";
+    const SolveResult automatic = solve(task, options);
+    options.engine = std::string("astar-") + want.heuristic;
+    if (options.engine == "astar-pdb") options.engine = "astar-cegar-pdb";
+    const SolveResult alone = solve(task, options);
+    ASSERT_EQ(automatic.status, SearchStatus::kSolved) << want.problem;
+    ASSERT_TRUE(automatic.plan_on_full.has_value()) << automatic.invalid_reason;
+    EXPECT_EQ(automatic.search.heuristic, want.heuristic) << want.problem;
+    EXPECT_EQ(automatic.cost, entry->optimal_cost) << want.problem;
+    EXPECT_EQ(automatic.search.expansions, alone.search.expansions) << want.problem;
+    EXPECT_EQ(automatic.search.initial_h, alone.search.initial_h) << want.problem;
+  }
 }
 
 }  // namespace

@@ -318,7 +318,7 @@ TEST(RunSearch, DispatchesAndRejectsUnknownEngines) {
   GroundTask task = testing::key_door_task();
   for (const char* engine :
        {"bfws", "lama-first", "gbfs-ff", "astar-blind", "astar-hmax", "astar-lmcut",
-        "astar-lmcut-pdb", "astar-cegar-pdb"}) {
+        "astar-lmcut-pdb", "astar-cegar-pdb", "astar-auto"}) {
     SearchOptions options;
     options.engine = engine;
     SearchResult result = run_search(task, options);
@@ -334,7 +334,7 @@ TEST(RunSearch, DispatchesAndRejectsUnknownEngines) {
     EXPECT_EQ(e.code(), ExitCode::kUsage);
     EXPECT_NE(std::string(e.what()).find("astar-magic"), std::string::npos);
   }
-  EXPECT_EQ(search_engines().size(), 8u);
+  EXPECT_EQ(search_engines().size(), 9u);
   EXPECT_STREQ(to_string(SearchStatus::kTimeLimit), "time-limit");
 }
 

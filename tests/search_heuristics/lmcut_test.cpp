@@ -7,6 +7,7 @@
 #include "search/engines.hpp"
 #include "search/heuristic.hpp"
 #include "search/projection.hpp"
+#include "search/setup_poller.hpp"
 #include "search_heuristics/task_builders.hpp"
 
 namespace flax::search {
@@ -169,6 +170,21 @@ TEST(RefinedPdb, KeyAndDoorGrowsTheDoorThenTheKey) {
   EXPECT_EQ(make_refined_pdb(task, CostType::kNormal, 3, 6)->evaluate(task.initial_state, 0, nullptr), 3);
   EXPECT_EQ(make_refined_pdb(task, CostType::kNormal, 3, 12)->evaluate(task.initial_state, 0, nullptr), 4);
   EXPECT_EQ(optimal_cost(task, task.initial_state), 4);
+}
+
+// The refinement polls its deadline: a passed one stops it (SetupTimeUp, which run_search()
+// reports as a time limit), one that never expires changes nothing.
+TEST(RefinedPdb, PassedDeadlineStopsTheRefinement) {
+  GroundTask task = key_door_task();
+  const Deadline passed = Deadline::in_seconds(0);
+  const Deadline never = Deadline::never();
+  EXPECT_THROW(refine_pattern(task, {0}, 12, 20, &passed), SetupTimeUp);
+  EXPECT_THROW(make_refined_pdb(task, CostType::kNormal, 3, 12, 20, &passed), SetupTimeUp);
+  EXPECT_THROW(Projection(task, {0, 1, 2}, &passed), SetupTimeUp);
+  EXPECT_EQ(refine_pattern(task, {0}, 12, 20, &never), refine_pattern(task, {0}, 12, 20));
+  EXPECT_EQ(make_refined_pdb(task, CostType::kNormal, 3, 12, 20, &never)
+                ->evaluate(task.initial_state, 0, nullptr),
+            4);
 }
 
 // The projection on a refined pattern is admissible and consistent on random tasks, 0 on goals,
