@@ -84,9 +84,12 @@ SearchResult astar_auto(const GroundTask& task, const Limits& limits) {
   const int64_t h_pdb = pdb->evaluate(task.initial_state, 0, nullptr);
   const int64_t h_lmcut = lmcut->evaluate(task.initial_state, 0, nullptr);
   search::SetupPoller(limits.deadline).check();
-  // kDeadEnd is the largest value: a projection that proves the task unsolvable is chosen.
-  search::Heuristic& chosen = h_pdb >= h_lmcut ? *pdb : *lmcut;
-  return search::astar_search(task, chosen, limits);
+  // kDeadEnd is the largest value: a projection that proves the task unsolvable is chosen. The
+  // other heuristic's memory is given back before the search.
+  std::unique_ptr<search::Heuristic> chosen = h_pdb >= h_lmcut ? std::move(pdb) : std::move(lmcut);
+  pdb.reset();
+  lmcut.reset();
+  return search::astar_search(task, *chosen, limits);
 }
 
 using Engine = std::function<SearchResult(const GroundTask&, const Limits&)>;
