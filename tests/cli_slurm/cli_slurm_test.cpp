@@ -348,10 +348,12 @@ TEST_F(SlurmCluster, ArrayOfFourMatchesTheLocalRun) {
 TEST_F(SlurmCluster, ResumeResubmitsOnlyTheCancelledShard) {
   // A fake planner that solves at once, except for the first attempt at method m3 seed 1 (the
   // second run of shard 1), which hangs until the harness or Slurm kills it: shard 1 is then
-  // surely still running, with one row written, when it is cancelled.
+  // surely still running, with one row written, when it is cancelled. Should the job's SIGTERM
+  // reach only the `sleep` (the shell can outlive it), the script dies of SIGTERM itself, as a
+  // real planner would, instead of going on to write a plan: that had made the test flaky.
   const std::string planner = dir_ + "/slow.sh";
   std::ofstream(planner) << "if [ \"$3 $4\" = 'm3 1' ] && mkdir " + dir_ + "/hung 2>/dev/null; "
-                            "then sleep 60; fi\nprintf '(move c0 c1)\\n' > \"$2\"\n"
+                            "then sleep 60; kill -TERM $$; fi\nprintf '(move c0 c1)\\n' > \"$2\"\n"
                             "printf '{\"status\":\"solved\",\"total_seconds\":0.1}' > \"$1\"\n";
   const std::string sweep = dir_ + "/sweep";
   const std::string suite = " --suite " + dir_ + "/walk --method fake --seeds 2 --time-limit 30 "
