@@ -43,16 +43,28 @@ struct SokoGrid {
   std::vector<int> goal_cell;  // per box: its goal cell, -1 for a clutter box
 };
 
+// How a generator lays out a task. kClassic: the sixth session's generators, unchanged (a seed
+// gives the same task as then). kReference: calibrated to the statistics of the reference
+// training sets (docs/domains.md, "Profiles"): SokomindPlus goal boxes as far from their goals
+// as there (about size/2 on average) with clutter free to stand in their way; DifficultLogistics
+// stacks of at most two, a key package in every city, goal packages mostly buried, goals never
+// in a locked hub.
+enum class Profile { kClassic, kReference };
+
 struct SokoOptions {
   int size = 10;
   double wall_fraction = 0.2;  // of the cells
   double box_fraction = 0.12;  // clutter and goal boxes together, of the cells
   int goal_boxes_min = 1, goal_boxes_max = 2;
+  Profile profile = Profile::kClassic;
 };
 
 // Walls and clutter at random; each goal box is placed on its goal cell and pulled away from it
 // (reverse pushes) so that it is at least pushable back; the robot ends where the last pull left
-// it. The rest (clutter in the way, the robot's reach) is left to the planner.
+// it. The rest (clutter in the way, the robot's reach) is left to the planner. kClassic: a random
+// walk of size/2 to size pulls whose cells are kept free of walls and clutter. kReference: pulls
+// that each take the box one cell further from its goal (Manhattan distance), up to a distance
+// drawn from 1..size; only walls avoid its path, so clutter may block it, as in the reference.
 SokoGrid generate_sokomindplus(const SokoOptions& options, uint64_t seed);
 std::string sokomindplus_problem_text(const SokoGrid& grid,
                                       const std::string& name = "sokomindplus_problem");
@@ -79,7 +91,12 @@ struct LogisticsOptions {
   int packages_min = 2, packages_max = 6;    // per city, in stacks
   int goals_min = 1, goals_max = 2;
   double locked_probability = 0.5;  // per city: one locked hub opened by a key
+  Profile profile = Profile::kClassic;
 };
+
+// kReference (as the reference training tasks): stacks of at most two packages, one key package
+// in every city (locked hub or not), goal packages drawn first from those with a package on top,
+// a goal in another city one time in three, never in a locked hub.
 
 std::string generate_difficultlogistics(const LogisticsOptions& options, uint64_t seed,
                                         const std::string& name = "difficultlogistics_problem");
@@ -101,6 +118,9 @@ struct SuiteOptions {
   std::array<int64_t, 4> quota = {-1, -1, -1, -1};  // per level; -1: unlimited
   double cap_seconds = 60;
   bool solve = true;  // false: every task goes to DIR/generated, unsolved
+  // true: tasks that reach the cap go to DIR/too-hard (their solvability unknown; unsolvable
+  // ones, proved so, are still dropped) instead of being dropped.
+  bool keep_too_hard = false;
   bool quiet = false;
 };
 
@@ -110,7 +130,8 @@ struct SuiteSummary {
   int64_t unsolved = 0, too_hard = 0, over_quota = 0, generated = 0;
 };
 
-// Writes DIR/<level>/DOMAIN_problem_<i>.pddl (and .plan, the planner's plan), DIR/domain.pddl
+// Writes DIR/<level>/DOMAIN_problem_<i>.pddl (and .plan, the planner's plan; DIR/too-hard/ with
+// keep_too_hard, without a plan), DIR/domain.pddl
 // and DIR/<level>/domain.pddl (each level is a `flax bench` suite), and DIR/manifest.tsv
 // (index, seed, verdict, seconds, plan length, one line per task). Solve
 // times are wall clock, so a task near a threshold may change level between machines; the tasks

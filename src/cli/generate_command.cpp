@@ -3,7 +3,8 @@
 // docs/domains.md). MazeNamo has its own builder, `flax mazenamo generate`.
 //
 //   generate --domain D --count K --seed S --out DIR [--no-solve] [--cap 60] [--engine E]
-//            [--thresholds a,b,c] [--quota e,m,h,x]
+//            [--thresholds a,b,c] [--quota e,m,h,x] [--profile classic|reference]
+//            [--keep-too-hard]
 //            SokomindPlus: [--size 10] [--walls 0.2] [--boxes 0.12] [--goal-boxes 1,2]
 //            DifficultLogistics: [--cities 2] [--locations 3,5] [--packages 2,6] [--goals 1,2]
 //                                [--locked 0.5]
@@ -49,10 +50,20 @@ std::vector<T> number_list(const std::string& text, size_t n, const char* option
 struct GenerateArgs {
   domains::SuiteOptions options;
   std::string thresholds, quota, goal_boxes, locations, packages, goals;
+  std::string profile = "classic";
 };
 
 int run(GenerateArgs& args) {
   auto& o = args.options;
+  if (args.profile == "classic" || args.profile == "reference") {
+    const auto profile = args.profile == "classic" ? domains::Profile::kClassic
+                                                   : domains::Profile::kReference;
+    o.soko.profile = profile;
+    o.logistics.profile = profile;
+  } else {
+    throw FlaxError(ExitCode::kUsage, "flax generate: --profile " + args.profile +
+                                          ": expected classic or reference");
+  }
   if (!args.thresholds.empty()) {
     std::istringstream in(args.thresholds);
     std::string item;
@@ -87,11 +98,19 @@ int run(GenerateArgs& args) {
   pair(args.goals, "--goals", &o.logistics.goals_min, &o.logistics.goals_max);
   const domains::SuiteSummary summary = domains::build_suite(o, &std::cerr);
   if (o.solve) {
-    fmt::print(
-        "kept: easy {} medium {} hard {} expert {}; discarded: unsolved {} too-hard {} "
-        "over-quota {}; {} tasks tried\n",
-        summary.kept[0], summary.kept[1], summary.kept[2], summary.kept[3], summary.unsolved,
-        summary.too_hard, summary.over_quota, summary.tried);
+    if (o.keep_too_hard) {
+      fmt::print(
+          "kept: easy {} medium {} hard {} expert {} too-hard {}; discarded: unsolved {} "
+          "over-quota {}; {} tasks tried\n",
+          summary.kept[0], summary.kept[1], summary.kept[2], summary.kept[3], summary.too_hard,
+          summary.unsolved, summary.over_quota, summary.tried);
+    } else {
+      fmt::print(
+          "kept: easy {} medium {} hard {} expert {}; discarded: unsolved {} too-hard {} "
+          "over-quota {}; {} tasks tried\n",
+          summary.kept[0], summary.kept[1], summary.kept[2], summary.kept[3], summary.unsolved,
+          summary.too_hard, summary.over_quota, summary.tried);
+    }
   } else {
     fmt::print("wrote {} tasks to {}/generated\n", summary.generated, o.out_dir);
   }
@@ -116,6 +135,9 @@ std::function<int()> setup(CLI::App& app) {
                  "solve-time level boundaries a,b,c (default 0.5,2,10: easy < a <= medium < b "
                  "<= hard < c <= expert)");
   app.add_option("--quota", args->quota, "tasks to keep per level e,m,h,x (-1: unlimited)");
+  app.add_option("--profile", args->profile,
+                 "classic (the first generators, the default) or reference (calibrated to the "
+                 "reference training sets; docs/domains.md)");
   app.add_option("--size", o.soko.size, "SokomindPlus: grid side (default 10)");
   app.add_option("--walls", o.soko.wall_fraction, "SokomindPlus: wall fraction (default 0.2)");
   app.add_option("--boxes", o.soko.box_fraction,
@@ -130,6 +152,8 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--goals", args->goals, "DifficultLogistics: goal packages min,max (default 1,2)");
   app.add_option("--locked", o.logistics.locked_probability,
                  "DifficultLogistics: chance that a city has a locked hub (default 0.5)");
+  app.add_flag("--keep-too-hard", o.keep_too_hard,
+               "write tasks that reach --cap to DIR/too-hard instead of dropping them");
   app.add_flag("--quiet", o.quiet, "no progress lines on stderr");
   return [args] { return run(*args); };
 }

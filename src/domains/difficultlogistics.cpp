@@ -45,6 +45,7 @@ std::string generate_difficultlogistics(const LogisticsOptions& options, uint64_
                                         const std::string& name) {
   check_options(options);
   Random random(seed);
+  const bool reference = options.profile == Profile::kReference;
   const int cities = options.cities;
   std::vector<int> locations(cities);
   std::vector<int> airport(cities);
@@ -69,11 +70,22 @@ std::string generate_difficultlogistics(const LogisticsOptions& options, uint64_
     truck_at[c] = random.below(n);
     const int count = random.between(options.packages_min, options.packages_max);
     std::vector<int> top(n, -1);  // the top package of each location's stack
+    std::vector<int> height(n, 0);
     for (int k = 0; k < count; ++k) {
       Package p;
       p.name = fmt::format("pkg{}_{}", c + 1, k + 1);
       p.city = c;
       p.location = random.below(n);
+      if (reference) {
+        // Stacks of at most two: the next location round that has room (the lowest if none).
+        int lowest = p.location;
+        for (int step = 0; step < n && height[p.location] >= 2; ++step) {
+          p.location = (p.location + 1) % n;
+          if (height[p.location] < height[lowest]) lowest = p.location;
+        }
+        if (height[p.location] >= 2) p.location = lowest;
+      }
+      ++height[p.location];
       const int index = static_cast<int>(packages.size());
       if (top[p.location] >= 0) {
         p.below = top[p.location];
@@ -92,9 +104,10 @@ std::string generate_difficultlogistics(const LogisticsOptions& options, uint64_
       }
     }
   }
-  // One key per locked city, in that city (a key may also be a goal package).
+  // One key per locked city (kReference: per city), in that city (a key may also be a goal
+  // package).
   for (int c = 0; c < cities; ++c) {
-    if (locked[c] < 0) continue;
+    if (locked[c] < 0 && !reference) continue;
     std::vector<int> candidates;
     for (int i = 0; i < static_cast<int>(packages.size()); ++i) {
       if (packages[i].city == c && packages[i].location != locked[c]) candidates.push_back(i);
@@ -102,6 +115,13 @@ std::string generate_difficultlogistics(const LogisticsOptions& options, uint64_
     if (candidates.empty()) {
       locked[c] = panel[c] = -1;
       continue;
+    }
+    if (reference) {
+      // Not a key already (a city without candidates of its own keeps no key).
+      candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                      [&](int i) { return packages[i].key; }),
+                       candidates.end());
+      if (candidates.empty()) continue;
     }
     packages[candidates[random.below(static_cast<int>(candidates.size()))]].key = true;
   }
@@ -183,11 +203,28 @@ std::string generate_difficultlogistics(const LogisticsOptions& options, uint64_
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   for (size_t i = order.size(); i > 1; --i)
     std::swap(order[i - 1], order[random.below(static_cast<int>(i))]);
+  if (reference) {
+    // Buried packages (one on top) first, as the reference goals mostly are.
+    std::stable_partition(order.begin(), order.end(),
+                          [&](int i) { return !packages[i].clear; });
+  }
   for (int g = 0; g < goals; ++g) {
     const Package& p = packages[order[g]];
     int city = cities > 1 ? random.below(cities) : 0;
+    if (reference) {
+      city = p.city;
+      if (cities > 1 && random.below(3) == 0) city = (p.city + 1 + random.below(cities - 1)) % cities;
+    }
     int at = random.below(locations[city]);
     if (city == p.city && at == p.location) at = (at + 1) % locations[city];
+    if (reference) {
+      // Neither its own place nor a locked hub (the relaxation keeps a goal's hub locked).
+      for (int step = 0; step < locations[city] &&
+                         ((city == p.city && at == p.location) || at == locked[city]);
+           ++step) {
+        at = (at + 1) % locations[city];
+      }
+    }
     out += fmt::format("      (at {} {})\n", p.name, loc(city, at));
   }
   out += "    )\n  )\n)\n";

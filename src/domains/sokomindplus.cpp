@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -43,8 +44,13 @@ SokoGrid generate_sokomindplus(const SokoOptions& options, uint64_t seed) {
   auto inside = [n](int r, int c) { return r >= 0 && c >= 0 && r < n && c < n; };
 
   const int goal_boxes = random.between(options.goal_boxes_min, options.goal_boxes_max);
+  const bool reference = options.profile == Profile::kReference;
+  // Cells that walls avoid: the goal boxes' paths (kReference only; kClassic takes them).
+  std::vector<bool> no_wall(cells, false);
+  auto manhattan = [n](int a, int b) { return std::abs(a / n - b / n) + std::abs(a % n - b % n); };
   // Each goal box first: a goal cell, then reverse pushes (the robot stands beyond the box and
-  // steps back, pulling it) over cells that are kept free of walls and clutter.
+  // steps back, pulling it). kClassic keeps the path free of walls and clutter; kReference only
+  // of walls, and each pull takes the box one cell further from its goal.
   std::vector<int> goal_box_cells, goal_cells;
   int robot = -1;
   for (int g = 0; g < goal_boxes; ++g) {
@@ -52,10 +58,10 @@ SokoGrid generate_sokomindplus(const SokoOptions& options, uint64_t seed) {
       const int goal = random.below(cells);
       if (taken[goal]) continue;
       int box = goal;
-      int pulls = random.between(n / 2, n);
+      int pulls = reference ? random.between(1, n + n / 4) : random.between(n / 2, n);
       std::vector<int> path = {goal};
       int r_cell = -1;
-      for (int k = 0; k < pulls * 4 && pulls > 0; ++k) {
+      for (int k = 0; k < pulls * (reference ? 12 : 4) && pulls > 0; ++k) {
         const int d = random.below(4);
         const int br = box / n, bc = box % n;
         const int r1 = br + kDr[d], c1 = bc + kDc[d];
@@ -63,6 +69,7 @@ SokoGrid generate_sokomindplus(const SokoOptions& options, uint64_t seed) {
         if (!inside(r1, c1) || !inside(r2, c2)) continue;
         const int next = r1 * n + c1, behind = r2 * n + c2;
         if (taken[next] || taken[behind]) continue;
+        if (reference && manhattan(next, goal) <= manhattan(box, goal)) continue;
         box = next;
         r_cell = behind;
         path.push_back(next);
@@ -70,7 +77,12 @@ SokoGrid generate_sokomindplus(const SokoOptions& options, uint64_t seed) {
         --pulls;
       }
       if (box == goal) continue;
-      for (int cell : path) taken[cell] = true;
+      if (reference) {
+        for (int cell : path) no_wall[cell] = true;
+        taken[goal] = taken[box] = taken[r_cell] = true;
+      } else {
+        for (int cell : path) taken[cell] = true;
+      }
       goal_box_cells.push_back(box);
       goal_cells.push_back(goal);
       robot = r_cell;
@@ -83,7 +95,7 @@ SokoGrid generate_sokomindplus(const SokoOptions& options, uint64_t seed) {
         fmt::format("--size {}: no room for a goal box; fewer walls or a bigger grid", n));
   }
   for (int cell = 0; cell < cells; ++cell) {
-    if (!taken[cell] && random.chance(options.wall_fraction)) {
+    if (!taken[cell] && !no_wall[cell] && random.chance(options.wall_fraction)) {
       grid.wall[cell] = true;
       taken[cell] = true;
     }

@@ -122,7 +122,7 @@ SuiteSummary build_suite(const SuiteOptions& options, std::ostream* progress) {
       ++summary.generated;
     }
     if (verdict == "generated" || verdict == "easy" || verdict == "medium" || verdict == "hard" ||
-        verdict == "expert") {
+        verdict == "expert" || (verdict == "too-hard" && options.keep_too_hard)) {
       const fs::path dir = out / verdict;
       // Each level is a suite of its own for `flax bench` (every .pddl but domain.pddl a task).
       if (!fs::exists(dir / "domain.pddl")) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -352,6 +353,111 @@ TEST(Generators, SameSeedSameTextOtherSeedOtherTextAndTheReferenceDomainParsesIt
   // Task i of a suite has its own seed, different per index and per suite seed.
   EXPECT_NE(domains::task_seed(0, 0), domains::task_seed(0, 1));
   EXPECT_NE(domains::task_seed(0, 0), domains::task_seed(1, 0));
+}
+
+// The reference profile: deterministic, other tasks than the classic one, and the statistics it
+// is calibrated for (docs/domains.md, "Profiles").
+TEST(Generators, ReferenceProfileSokomindPlusIsDeterministicAndPutsGoalBoxesFarther) {
+  domains::SokoOptions classic;
+  classic.size = 20;
+  domains::SokoOptions reference = classic;
+  reference.profile = domains::Profile::kReference;
+  const std::string a =
+      domains::sokomindplus_problem_text(domains::generate_sokomindplus(reference, 7));
+  EXPECT_EQ(a, domains::sokomindplus_problem_text(domains::generate_sokomindplus(reference, 7)));
+  EXPECT_NE(a, domains::sokomindplus_problem_text(domains::generate_sokomindplus(classic, 7)));
+  EXPECT_NO_THROW(parse_problem(a, "<a>", domain("sokomindplus")));
+  auto distances = [](const domains::SokoOptions& options, int* blocked) {
+    std::vector<int> all;
+    for (uint64_t seed = 0; seed < 60; ++seed) {
+      const domains::SokoGrid grid = domains::generate_sokomindplus(options, seed);
+      const int n = grid.size;
+      for (size_t b = 0; b < grid.boxes.size(); ++b) {
+        const int goal = grid.goal_cell[b];
+        if (goal < 0) continue;
+        const int box = grid.boxes[b];
+        all.push_back(std::abs(box / n - goal / n) + std::abs(box % n - goal % n));
+        // A straight run from the box towards its goal along the row or the column that
+        // holds a clutter box counts as "clutter near the way" (kClassic keeps paths free).
+        for (size_t o = 0; o < grid.boxes.size(); ++o) {
+          if (o == b || grid.goal_cell[o] >= 0) continue;
+          const int c = grid.boxes[o];
+          const bool between_rows = std::min(box / n, goal / n) <= c / n &&
+                                    c / n <= std::max(box / n, goal / n);
+          const bool between_cols = std::min(box % n, goal % n) <= c % n &&
+                                    c % n <= std::max(box % n, goal % n);
+          if (between_rows && between_cols) {
+            ++*blocked;
+            break;
+          }
+        }
+      }
+    }
+    return all;
+  };
+  int blocked_classic = 0, blocked_reference = 0;
+  const std::vector<int> near = distances(classic, &blocked_classic);
+  const std::vector<int> far = distances(reference, &blocked_reference);
+  auto mean = [](const std::vector<int>& v) {
+    double sum = 0;
+    for (int x : v) sum += x;
+    return sum / static_cast<double>(v.size());
+  };
+  for (int d : far) {
+    EXPECT_GE(d, 1);
+    EXPECT_LE(d, 20);
+  }
+  // The reference training set (10x10): 5.6 on average, about size / 2.
+  EXPECT_GT(mean(far), 7.0);
+  EXPECT_LT(mean(near), 5.0);
+  EXPECT_GT(blocked_reference, blocked_classic);
+}
+
+TEST(Generators, ReferenceProfileDifficultLogisticsStacksKeysAndGoals) {
+  domains::LogisticsOptions options;
+  options.cities = 3;
+  options.packages_min = 3;
+  options.packages_max = 6;
+  options.goals_min = 2;
+  options.goals_max = 3;
+  options.profile = domains::Profile::kReference;
+  EXPECT_EQ(domains::generate_difficultlogistics(options, 3),
+            domains::generate_difficultlogistics(options, 3));
+  domains::LogisticsOptions classic = options;
+  classic.profile = domains::Profile::kClassic;
+  EXPECT_NE(domains::generate_difficultlogistics(options, 3),
+            domains::generate_difficultlogistics(classic, 3));
+  int goals = 0, buried_goals = 0;
+  for (uint64_t seed = 0; seed < 40; ++seed) {
+    const LiftedTask task = parse_problem(domains::generate_difficultlogistics(options, seed),
+                                          "<t>", domain("difficultlogistics"));
+    const Domain& d = *task.domain;
+    const PredicateId on = *d.find_predicate("on"), key = *d.find_predicate("key-package");
+    const PredicateId locked = *d.find_predicate("locked"), at = *d.find_predicate("at");
+    std::set<ObjectId> has_above, is_above, keys, locked_hubs;
+    for (const GroundAtom& atom : task.init) {
+      if (atom.predicate == on) {
+        has_above.insert(atom.args[1]);
+        is_above.insert(atom.args[0]);
+      }
+      if (atom.predicate == key) keys.insert(atom.args[0]);
+      if (atom.predicate == locked) locked_hubs.insert(atom.args[0]);
+    }
+    // Stacks of at most two: no package both lies on one and carries one.
+    for (ObjectId o : is_above) EXPECT_EQ(has_above.count(o), 0u) << task.object_names[o];
+    // A key in every city: the keys' names pkgC_K name C = 1..3.
+    std::set<char> key_cities;
+    for (ObjectId o : keys) key_cities.insert(task.object_names[o][3]);
+    EXPECT_EQ(key_cities.size(), 3u) << "seed " << seed;
+    for (const GoalLiteral& goal : task.goal) {
+      ASSERT_EQ(goal.atom.predicate, at);
+      EXPECT_EQ(locked_hubs.count(goal.atom.args[1]), 0u) << "seed " << seed;
+      ++goals;
+      buried_goals += static_cast<int>(has_above.count(goal.atom.args[0]));
+    }
+  }
+  // The reference training set: 74 % of the goal packages have a package on top.
+  EXPECT_GT(buried_goals * 2, goals);
 }
 
 TEST(Generators, BadOptionsNameTheOptionAndTheRange) {
