@@ -88,6 +88,40 @@ TEST_F(DomainsCli, GenerateIsTheSameTwiceAndRefusesBadOptions) {
   EXPECT_NE(size.err.find("--size 3: expected 4 to 64"), std::string::npos) << size.err;
 }
 
+TEST_F(DomainsCli, GenerateReferenceProfileIsTheSameTwiceAndKeepsTooHardTasks) {
+  for (const char* run : {"ra", "rb"}) {
+    ASSERT_EQ(flax("generate --domain sokomindplus --profile reference --size 12 --count 3 "
+                   "--seed 9 --no-solve --quiet --out " +
+                   quote(path(run)))
+                  .code,
+              0);
+  }
+  ASSERT_EQ(flax("generate --domain sokomindplus --size 12 --count 3 --seed 9 --no-solve --quiet "
+                 "--out " +
+                 quote(path("rc")))
+                .code,
+            0);
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = "/generated/sokomindplus_problem_" + std::to_string(i) + ".pddl";
+    EXPECT_EQ(slurp(path("ra") + name), slurp(path("rb") + name)) << name;
+    EXPECT_NE(slurp(path("ra") + name), slurp(path("rc") + name)) << name;  // classic differs
+  }
+  const Result bad = flax("generate --domain sokomindplus --profile hard --count 1 --seed 0 --out " +
+                          quote(path("rd")));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--profile hard: expected classic or reference"), std::string::npos)
+      << bad.err;
+  // A cap no search meets: every task reaches it; --keep-too-hard writes them to too-hard/.
+  const Result kept = flax(
+      "generate --domain difficultlogistics --profile reference --count 2 --seed 9 --quiet "
+      "--cap 0.000001 --thresholds 0.000001,0.000001,0.000001 --keep-too-hard --out " +
+      quote(path("re")));
+  ASSERT_EQ(kept.code, 0) << kept.err;
+  EXPECT_NE(kept.out.find("too-hard 2"), std::string::npos) << kept.out;
+  EXPECT_FALSE(slurp(path("re") + "/too-hard/difficultlogistics_problem_0.pddl").empty());
+  EXPECT_FALSE(slurp(path("re") + "/too-hard/domain.pddl").empty());
+}
+
 TEST_F(DomainsCli, RenderDrawsASokomindPlusTaskAndPlaysAPlan) {
   ASSERT_EQ(flax("generate --domain sokomindplus --size 6 --count 2 --seed 4 --out " +
                  quote(path("s")) + " --thresholds 5,10,15 --cap 20 --quiet")
