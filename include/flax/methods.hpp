@@ -70,6 +70,13 @@ struct MethodOptions {
   // budget and leave the fallback nothing (docs/methods.md, "The fallback's reserve"). 1: no
   // reserve. Without fallback the last step always runs to B.
   double final_fraction = 0.75;
+  // With `fallback`, before that last pruned step: the full task for this fraction of B first
+  // (a "full-task probe", recorded as a fallback step; 0: none, the default). Pruned sets that
+  // are unsolvable but too big to prove so (SokomindPlus: a clutter box turned into a wall) can
+  // search for their whole slice where the full task takes a fraction of a second; the probe
+  // caps that loss at its slice for the tasks where the full task would not finish
+  // (docs/methods.md, "The full-task probe").
+  double probe_fraction = 0.0;
   // Required by every method but pure: the GNN, or any other scorer (one score in [0, 1] per
   // object of the task, in object-id order). `scorer` wins when both are set.
   const ImportanceModel* model = nullptr;

@@ -58,6 +58,7 @@ struct PlanOptions {
   std::string relax_rules;
   std::string comp_rules;
   bool no_fallback = false;
+  double probe_fraction = 0.0;
   bool explain = false;
   // 1 (the default): the method alone, deterministic; 0: default_threads(), the machine's cores.
   int threads = 1;
@@ -117,6 +118,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.memory_limit_mb = options.memory_limit_mb;
   method_options.node_limit = options.node_limit;
   method_options.fallback = !options.no_fallback;
+  method_options.probe_fraction = options.probe_fraction;
   method_options.model = inputs.model ? &*inputs.model : nullptr;
   method_options.relaxation_rules = inputs.relaxation ? &*inputs.relaxation : nullptr;
   method_options.complementary_rules = inputs.complementary ? &*inputs.complementary : nullptr;
@@ -523,6 +525,10 @@ std::function<int()> setup(CLI::App& app) {
                  "relaxation rules (default: data/rules/DOMAIN_relaxation_rules_1.json)");
   app.add_option("--comp-rules", options->comp_rules,
                  "complementary rules (default: data/rules/DOMAIN_complementary_rules.json)");
+  app.add_option("--full-probe", options->probe_fraction,
+                 "with fallback: the full task for this fraction of the budget before a "
+                 "method's last pruned step (default 0: none; docs/methods.md)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--no-fallback", options->no_fallback,
                "paper-faithful: never fall back to the full task when a method would give up");
   app.add_option("--threads", options->threads,

@@ -365,6 +365,19 @@ class MethodRun {
     const bool pruned = static_cast<int>(objects.size()) < task_.num_objects();
     const bool reserve = options_.fallback && pruned && options_.final_fraction < 1.0;
     const Deadline deadline = reserve ? boundary(options_.final_fraction) : budget_;
+    if (options_.fallback && pruned && options_.probe_fraction > 0) {
+      // The probe: the full task for probe_fraction x B, ending no later than the last step's
+      // own boundary.
+      const double budget = options_.time_limit > 0 ? options_.time_limit : kNominalBudgetSeconds;
+      Deadline probe = boundary(elapsed() / budget + options_.probe_fraction);
+      if (probe.end() > deadline.end()) probe = deadline;
+      std::vector<char> kept = in_set_;
+      std::fill(in_set_.begin(), in_set_.end(), 1);
+      const bool solved = attempt(StepKind::kFallback, set_ids(), probe, {}, std::nullopt);
+      if (solved || done_) return;
+      in_set_ = std::move(kept);
+      if (last_status_ == SearchStatus::kMemoryLimit || budget_.expired()) return;
+    }
     if (attempt(step, objects, deadline, std::move(added), std::nullopt) || done_) return;
     if (!options_.fallback || !pruned || budget_.expired()) return;
     // The pruned step's own time limit (its reserve boundary) hands over to the full task; a

@@ -405,7 +405,7 @@ TEST(Generators, ReferenceProfileSokomindPlusIsDeterministicAndPutsGoalBoxesFart
   };
   for (int d : far) {
     EXPECT_GE(d, 1);
-    EXPECT_LE(d, 20);
+    EXPECT_LE(d, 20 + 20 / 4);  // the drawn distance's upper end
   }
   // The reference training set (10x10): 5.6 on average, about size / 2.
   EXPECT_GT(mean(far), 7.0);

@@ -213,6 +213,43 @@ TEST(Methods, FallbackPlansOnFullTaskWhenFinalTaskFails) {
   EXPECT_EQ(without.steps.size(), 1u);
 }
 
+TEST(Methods, FullTaskProbeRunsBeforeTheLastPrunedStep) {
+  // The task of FallbackPlansOnFullTaskWhenFinalTaskFails: step 3's set lacks the light box.
+  // With a probe, the full task is tried first (for probe_fraction x B) and solves it, so step 3
+  // never runs; without one (the default) step 3 fails and the fallback follows.
+  EXPECT_DOUBLE_EQ(MethodOptions{}.probe_fraction, 0.0);
+  LiftedTask task = maze(kLightCorridor);
+  const int n = 8;
+  std::string light_cell = cell(task, 1, 2, n);
+  std::string light_box = "o" + std::to_string(1 * n + 2 + 1);
+  for (Method m : {Method::kPloiComp, Method::kFlax}) {
+    MethodOptions options = options_for(m);
+    options.scorer = scorer({{light_box, 0.0}, {light_cell, 0.0}});
+    options.step1_fraction = 0.0;
+    options.step2_fraction = 0.0;
+    options.time_limit = 20.0;
+    options.probe_fraction = 0.5;
+    MethodResult probed = run_method(task, options);
+    ASSERT_EQ(probed.status, SearchStatus::kSolved) << to_string(m);
+    EXPECT_TRUE(validate(task, *probed.plan).valid);
+    ASSERT_FALSE(probed.steps.empty());
+    EXPECT_EQ(probed.steps.back().step, StepKind::kFallback);
+    EXPECT_EQ(probed.steps.back().objects, task.num_objects());
+    for (const StepReport& step : probed.steps) EXPECT_NE(step.step, StepKind::kComplement);
+    options.probe_fraction = 0.0;
+    MethodResult unprobed = run_method(task, options);
+    ASSERT_EQ(unprobed.status, SearchStatus::kSolved) << to_string(m);
+    bool complement = false;
+    for (const StepReport& step : unprobed.steps) complement |= step.step == StepKind::kComplement;
+    EXPECT_TRUE(complement) << to_string(m);
+    options.probe_fraction = 0.5;
+    // Without fallback there is no probe (paper-faithful).
+    options.fallback = false;
+    MethodResult faithful = run_method(task, options);
+    for (const StepReport& step : faithful.steps) EXPECT_NE(step.step, StepKind::kFallback);
+  }
+}
+
 TEST(Methods, UnsolvableFullTaskIsReportedAsSuch) {
   LiftedTask task = maze(
       "#######\n"
