@@ -62,6 +62,7 @@ struct PlanOptions {
   std::string comp_rules;
   bool no_fallback = false;
   int64_t probe_nodes = MethodOptions{}.probe_nodes;  // flax's probe of the full task; 0: none
+  double full_probe_fraction = 0.0;  // the full task before the last pruned step; 0: none
   bool explain = false;
   // 1 (the default): the method alone, deterministic; 0: default_threads(), the machine's cores.
   int threads = 1;
@@ -147,6 +148,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.node_limit = options.node_limit;
   method_options.fallback = !options.no_fallback;
   method_options.probe_nodes = options.probe_nodes;
+  method_options.full_probe_fraction = options.full_probe_fraction;
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
   const int threads = options.threads > 0 ? options.threads : default_threads();
   std::vector<PortfolioMember> members = portfolio_members(method_options, threads);
@@ -558,6 +560,10 @@ std::function<int()> setup(CLI::App& app) {
                  "relaxation rules (default: data/rules/DOMAIN_relaxation_rules_1.json)");
   app.add_option("--comp-rules", options->comp_rules,
                  "complementary rules (default: data/rules/DOMAIN_complementary_rules.json)");
+  app.add_option("--full-probe", options->full_probe_fraction,
+                 "with fallback: the full task for this fraction of the budget before a "
+                 "method's last pruned step (default 0: none; docs/methods.md)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--no-fallback", options->no_fallback,
                "paper-faithful: never fall back to the full task when a method would give up");
   app.add_option("--probe-nodes", options->probe_nodes,
