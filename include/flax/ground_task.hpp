@@ -77,6 +77,7 @@ struct GroundingStats {
   int64_t goal_cost = -1;        // h^add of the goal in the exploration (unit costs); -1: n/a
   int64_t cost_bound = -1;       // -1: no bound was applied
   int64_t instances_seen = 0;    // action instances the exploration found, cut ones included
+  bool capped = false;           // the cut was PartialGroundingOptions::max_instances, not the bound
   int rounds = 0;                // solve(): groundings tried before this one, plus one
 };
 
@@ -99,9 +100,13 @@ GroundingResult ground(const LiftedTask& task, const Deadline& deadline = Deadli
 //   `stats.partial` is false (nothing was cut, and the result equals ground(task)'s).
 // - `full_below` > 0: a task whose complete exploration finds at most that many action instances
 //   is grounded whole, exactly as ground() grounds it.
+// - `max_instances` > 0 (a memory cap): the cost-ordered exploration keeps at most about that many
+//   action instances, the cheapest ones, even below the bound (`stats.capped`; the goal may then
+//   be out of reach of the sub-task, which grounding reports as unsolvable, for the sub-task).
 struct PartialGroundingOptions {
   double bound_factor = 1.0;
   int64_t full_below = 0;
+  int64_t max_instances = 0;
 };
 GroundingResult ground_partial(const LiftedTask& task, const PartialGroundingOptions& options,
                                const Deadline& deadline = Deadline());

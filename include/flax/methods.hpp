@@ -94,6 +94,13 @@ struct MethodOptions {
   // How every attempt grounds its task (flax/solve.hpp): by default the full task, unless its
   // exploration finds more than auto_full_below action instances.
   GroundingPolicy grounding{.mode = GroundingMode::kAuto};
+  // The engine of the relax step's cut rounds (its rough plan on a task too big to ground whole;
+  // GroundingPolicy::cut_engine), whatever `engine` is; empty: `engine`. Issue 19: on the relaxed
+  // tasks of seven 50x50 mazes (6,000-11,000 operators in the first round) lama-first found the
+  // rough plan in 79-439 expansions and 0.01-0.06 s of CPU, bfws in 4,475-149,293 expansions and
+  // 1-9 s (one maze needed round 4), which is what made the relax step time out there. A task
+  // grounded whole (every 10x10-15x15 task) is searched with `engine` as before.
+  std::string rough_plan_cut_engine = "lama-first";
 };
 
 // One planning attempt (one solve()), in the order they ran. AddedObject and StepKind are the

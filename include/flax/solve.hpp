@@ -101,6 +101,19 @@ struct GroundingPolicy {
   // it to fewer objects did: relaxed reachability only grows with objects), so round 0 skips
   // the capped whole-task attempt and goes straight to the cut.
   bool known_too_big = false;
+  // The memory cap (partial and auto rounds): a round keeps at most about this many action
+  // instances, the cheapest in the cost-ordered exploration, even below its bound, and is then the
+  // last round (a larger factor would keep the same instances): its search gets all the time
+  // left, and if the goal lies beyond the cap or that sub-task has no plan, the attempt ends with
+  // kMemoryLimit (not a proof of anything). 0: no cap. A memory limit of the search options
+  // (SearchOptions::memory_limit_mb) lowers it to memory_limit_mb MiB / kBytesPerInstance.
+  // The default, 1.5M, keeps a 50x50 MazeNamo round within about 1 GB (docs/grounding.md,
+  // "The memory cap"); a task grounded whole (auto below auto_full_below, or full) is not capped.
+  int64_t max_instances = 1500000;
+  // The engine of a cut round's search (a task past auto_full_below, or any partial round that
+  // cut); empty: the caller's SearchOptions::engine, as for a task grounded whole.
+  std::string cut_engine = "";
+  static constexpr int64_t kBytesPerInstance = 700;
 };
 
 // The solve() above with the grounding chosen by `grounding`; SolveResult::grounding describes the

@@ -24,7 +24,7 @@ GroundingResult ground_partial(const LiftedTask& task, const PartialGroundingOpt
     if (whole) {
       grounding::finish_stages(task, std::move(*whole), deadline, result);
     } else {
-      const grounding::ExploreLimits limits{options.bound_factor, 0};
+      const grounding::ExploreLimits limits{options.bound_factor, 0, options.max_instances};
       grounding::Exploration explored =
           grounding::explore_bounded(task, deadline, limits, outcome);
       grounding::finish_stages(task, std::move(explored), deadline, result);
@@ -39,6 +39,7 @@ GroundingResult ground_partial(const LiftedTask& task, const PartialGroundingOpt
   result.stats.goal_cost = outcome.goal_cost;
   result.stats.cost_bound = outcome.cost_bound;
   result.stats.instances_seen = outcome.instances_seen;
+  result.stats.capped = outcome.capped;
   if (result.status == GroundingStatus::kUnsolvable && result.stats.partial) {
     result.reason = "the partial task: " + result.reason;
   }

@@ -112,6 +112,17 @@ class Explorer {
         if (limits.full_below <= 0) break;
       }
       if (cut && result_.num_instances() > limits.full_below) break;
+      // The instance cap (a memory cap): the instances found so far, with the atoms interned so
+      // far, are closed under each other (every precondition was interned before its instance,
+      // every add effect while it was emitted), so they are a sub-task too, of the cheapest
+      // instances; the goal may lie beyond it.
+      if (!cut && limits.max_instances > 0 && result_.num_instances() > limits.max_instances) {
+        cut = true;
+        outcome.capped = true;
+        cut_instances = result_.num_instances();
+        cut_atoms = result_.atoms.size();
+        break;
+      }
       queue_.pop();
       if ((++popped & 255) == 0 && deadline_.expired()) throw TimeUp{};
       process(id);

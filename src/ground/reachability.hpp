@@ -85,9 +85,14 @@ Exploration explore(const LiftedTask& task, const Deadline& deadline);
 std::optional<Exploration> explore_capped(const LiftedTask& task, const Deadline& deadline,
                                           int64_t max_instances);
 
+// `max_instances` > 0: the exploration stops once it has found more than that many instances
+// (checked between atoms, so it may pass the cap by one atom's joins) and keeps what it found:
+// the cheapest instances, closed under their atoms, a sub-task whose goal may be out of reach
+// (`ExploreOutcome::capped`). It bounds the memory of the exploration and of everything after it.
 struct ExploreLimits {
   double bound_factor = 1.0;
   int64_t full_below = 0;
+  int64_t max_instances = 0;
 };
 
 struct ExploreOutcome {
@@ -95,6 +100,7 @@ struct ExploreOutcome {
   int64_t goal_cost = -1;   // h^add of the goal when first reached; -1: never reached
   int64_t cost_bound = -1;  // the bound applied; -1: none
   int64_t instances_seen = 0;  // instances found before stopping, cut ones included
+  bool capped = false;         // stopped by ExploreLimits::max_instances
 };
 
 Exploration explore_bounded(const LiftedTask& task, const Deadline& deadline,

@@ -325,8 +325,15 @@ class MethodRun {
     report.started_at = elapsed();
     LiftedTask relaxed = options_.relaxation_rules->apply(task_);
     report.objects = relaxed.num_objects();
-    SolveResult outcome =
-        solve(relaxed, task_, search_options(deadline), options_.grounding);
+    // Auto's capped whole-task attempt is skipped once an attempt on the full task's objects was
+    // cut: the relaxed task keeps the full task's cells and all but the removed objects, so its
+    // exploration passes the threshold too (issue 19: at 50x50 the capped 600,000-instance attempt
+    // cost the relax step about 1 s of CPU for a first round of 6,000-11,000 operators). Only a
+    // choice of path: a cut round is a sub-task, and the rounds grow to the whole task.
+    GroundingPolicy policy = options_.grounding;
+    if (!too_big_.empty()) policy.known_too_big = true;
+    policy.cut_engine = options_.rough_plan_cut_engine;
+    SolveResult outcome = solve(relaxed, task_, search_options(deadline), policy);
     bool have_rough_plan = outcome.plan.has_value();
     std::vector<AddedObject> added;
     if (have_rough_plan) {

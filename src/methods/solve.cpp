@@ -174,6 +174,17 @@ SolveResult solve_on(const LiftedTask& task, const LiftedTask* full, const Searc
   return solve_on(std::move(grounded), start, task, full, options, check);
 }
 
+// The policy's instance cap, lowered to fit a memory limit (about kBytesPerInstance each, the
+// search's set-up included: docs/grounding.md, "The memory cap").
+int64_t instance_cap(const GroundingPolicy& policy, const SearchOptions& options) {
+  int64_t cap = policy.max_instances;
+  if (options.memory_limit_mb > 0) {
+    const int64_t fits = options.memory_limit_mb * 1024 * 1024 / GroundingPolicy::kBytesPerInstance;
+    cap = cap > 0 ? std::min(cap, fits) : fits;
+  }
+  return std::max<int64_t>(cap, 0);
+}
+
 SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
                             const SearchOptions& options, const GroundingPolicy& policy,
                             const ExhaustiveCheck& check) {
@@ -184,8 +195,9 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
   // Once a round was cut, the task's exploration is known to exceed auto's threshold (that is
   // what let the round cut it): later rounds skip the capped whole-task attempt.
   bool known_too_big = policy.known_too_big;
+  const int64_t max_instances = instance_cap(policy, options);
   for (int round = 1;; ++round, factor *= policy.growth) {
-    PartialGroundingOptions partial{factor, 0};
+    PartialGroundingOptions partial{factor, 0, max_instances};
     if (policy.mode == GroundingMode::kAuto && !known_too_big) {
       partial.full_below = policy.auto_full_below;
     }
@@ -205,13 +217,23 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
     result.grounding.seconds = ground_seconds;
     result.grounding.rounds = round;
     const bool cut = grounded.stats.partial;
+    // A capped round is the last: a larger factor would keep the same cheapest instances.
+    const bool capped = cut && grounded.stats.capped;
     known_too_big = known_too_big || cut;
     if (!take_grounding(grounded, result)) {
+      if (capped && grounded.status == GroundingStatus::kUnsolvable) {
+        result.status = SearchStatus::kMemoryLimit;
+        result.detail = fmt::format("the goal lies beyond the memory cap of {} action instances "
+                                    "(the {} cheapest reach no goal)",
+                                    max_instances, grounded.stats.instances_seen);
+        break;
+      }
       if (cut && grounded.status == GroundingStatus::kUnsolvable) continue;
       break;
     }
     SearchOptions round_options = options;
-    if (cut) {
+    if (cut && !policy.cut_engine.empty()) round_options.engine = policy.cut_engine;
+    if (cut && !capped) {
       round_options.deadline =
           options.deadline.sooner(options.deadline.remaining_seconds() * policy.round_share);
     }
@@ -225,7 +247,14 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
     }
     const bool final_status = searched.status == SearchStatus::kNodeLimit ||
                               searched.status == SearchStatus::kMemoryLimit;
-    if (!cut || final_status || options.deadline.expired()) break;
+    if (capped && (searched.status == SearchStatus::kUnsolvable ||
+                   searched.status == SearchStatus::kExhausted)) {
+      // Not a proof (a sub-task's): the memory cap is what stopped the attempt.
+      result.status = SearchStatus::kMemoryLimit;
+      result.detail = fmt::format("no plan within the memory cap of {} action instances",
+                                  max_instances);
+    }
+    if (!cut || capped || final_status || options.deadline.expired()) break;
   }
   result.seconds = seconds_since(start);
   return result;

@@ -45,6 +45,43 @@ TEST(PartialGrounding, CutTaskIsASubTaskOfTheFullOne) {
   }
 }
 
+// The memory cap (issue 19): the exploration stops after about max_instances instances and keeps
+// the cheapest ones, a sub-task of the full task (and of the uncapped cut); a cap below what the
+// goal needs leaves a sub-task whose goal is out of reach, reported as unsolvable for it only.
+TEST(PartialGrounding, InstanceCapKeepsTheCheapestInstances) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  const GroundingResult whole = ground_partial(task, {.bound_factor = 1e6, .full_below = 0});
+  ASSERT_EQ(whole.status, GroundingStatus::kOk);
+  const int64_t all = whole.stats.instances_seen;
+  ASSERT_GT(all, 2000);
+  const GroundingResult capped =
+      ground_partial(task, {.bound_factor = 1e6, .full_below = 0, .max_instances = all * 3 / 4});
+  ASSERT_EQ(capped.status, GroundingStatus::kOk) << capped.reason;
+  EXPECT_TRUE(capped.stats.capped);
+  EXPECT_TRUE(capped.stats.partial);
+  EXPECT_GT(capped.stats.instances_seen, all * 3 / 4);
+  EXPECT_LT(capped.stats.instances_seen, all);
+  check_contract(capped.task);
+  EXPECT_LT(capped.task.num_operators(), whole.task.num_operators());
+  const std::set<std::string> full_names = operator_names(whole.task, task);
+  for (const std::string& name : operator_names(capped.task, task)) {
+    EXPECT_TRUE(full_names.count(name)) << name << " is not an operator of the full task";
+  }
+  // A cap above the whole exploration changes nothing.
+  const GroundingResult roomy =
+      ground_partial(task, {.bound_factor = 1e6, .full_below = 0, .max_instances = all + 1});
+  EXPECT_FALSE(roomy.stats.capped);
+  EXPECT_FALSE(roomy.stats.partial);
+  EXPECT_EQ(render(roomy.task, task), render(whole.task, task));
+  // A tiny cap: the goal is out of reach of what is kept.
+  const GroundingResult tiny =
+      ground_partial(task, {.bound_factor = 1.0, .full_below = 0, .max_instances = 10});
+  EXPECT_EQ(tiny.status, GroundingStatus::kUnsolvable);
+  EXPECT_TRUE(tiny.stats.capped);
+  EXPECT_TRUE(tiny.stats.partial);
+  EXPECT_LT(tiny.stats.instances_seen, 200);
+}
+
 TEST(PartialGrounding, NothingCutMeansExactlyTheFullTask) {
   const LiftedTask task = example("mazenamo_10x10.pddl");
   const GroundingResult full = ground(task);

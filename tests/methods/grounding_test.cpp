@@ -132,6 +132,68 @@ TEST(PartialSolve, DeadlinePassedAfterGroundingEndsTheAttempt) {
   EXPECT_EQ(solved.status, SearchStatus::kSolved);
 }
 
+// The memory cap in solve(): a capped round is the last one; below what the goal needs the
+// attempt ends at once with the memory limit (not "unsolvable": nothing was proved); a memory
+// limit of the search lowers the cap; with room for a plan the capped round solves the task.
+TEST(PartialSolve, MemoryCapEndsTheRoundsGracefully) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  GroundingPolicy tiny = policy(GroundingMode::kPartial);
+  tiny.max_instances = 10;
+  const SolveResult stopped = solve(task, task, within(60), tiny);
+  EXPECT_EQ(stopped.status, SearchStatus::kMemoryLimit);
+  EXPECT_EQ(stopped.grounding.rounds, 1);
+  EXPECT_TRUE(stopped.grounding.capped);
+  EXPECT_NE(stopped.detail.find("memory cap of 10 action instances"), std::string::npos)
+      << stopped.detail;
+
+  // 1 MiB of memory limit fits 1 MiB / kBytesPerInstance instances: far too few here.
+  SearchOptions limited = within(60);
+  limited.memory_limit_mb = 1;
+  GroundingPolicy uncapped = policy(GroundingMode::kPartial);
+  uncapped.max_instances = 0;
+  const SolveResult by_limit = solve(task, task, limited, uncapped);
+  EXPECT_EQ(by_limit.status, SearchStatus::kMemoryLimit);
+  EXPECT_TRUE(by_limit.grounding.capped);
+  EXPECT_LE(by_limit.grounding.instances_seen,
+            1024 * 1024 / GroundingPolicy::kBytesPerInstance + 200);
+
+  // Room for the cheapest few thousand instances: enough for a plan, valid on the full task.
+  const GroundingResult whole = ground(task);
+  GroundingPolicy roomy = policy(GroundingMode::kPartial);
+  roomy.first_factor = 1e6;  // the bound keeps everything: only the cap cuts
+  roomy.max_instances = whole.task.num_operators() * 9 / 10;
+  const SolveResult solved = solve(task, task, within(60), roomy);
+  ASSERT_EQ(solved.status, SearchStatus::kSolved) << solved.detail;
+  EXPECT_TRUE(solved.plan_on_full.has_value()) << solved.invalid_reason;
+  EXPECT_TRUE(solved.grounding.capped);
+  EXPECT_LT(solved.grounding.operators, whole.task.num_operators());
+}
+
+// cut_engine searches the cut rounds only: a task grounded whole never uses it.
+TEST(PartialSolve, CutEngineSearchesOnlyCutRounds) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  GroundingPolicy whole = policy(GroundingMode::kAuto);
+  whole.cut_engine = "no-such-engine";
+  const SolveResult kept = solve(task, task, within(60), whole);
+  EXPECT_EQ(kept.status, SearchStatus::kSolved);
+  EXPECT_FALSE(kept.grounding.partial);
+
+  GroundingPolicy cut = policy(GroundingMode::kPartial);
+  cut.cut_engine = "no-such-engine";
+  EXPECT_THROW(solve(task, task, within(60), cut), FlaxError);
+  cut.cut_engine = "lama-first";
+  const SolveResult lama = solve(task, task, within(60), cut);
+  GroundingPolicy plain = policy(GroundingMode::kPartial);
+  plain.cut_engine = "";
+  const SolveResult bfws = solve(task, task, within(60), plain);
+  ASSERT_EQ(lama.status, SearchStatus::kSolved);
+  ASSERT_EQ(bfws.status, SearchStatus::kSolved);
+  EXPECT_TRUE(lama.grounding.partial);
+  EXPECT_TRUE(lama.plan_on_full.has_value());
+  // Different engines on the same cut task: their searches differ.
+  EXPECT_NE(lama.search.expansions, bfws.search.expansions);
+}
+
 TEST(PartialSolve, MethodsUseThePolicy) {
   const LiftedTask task = example("mazenamo_10x10.pddl");
   MethodOptions options;
