@@ -151,6 +151,7 @@ TEST(PartialSolve, MemoryCapEndsTheRoundsGracefully) {
   limited.memory_limit_mb = 1;
   GroundingPolicy uncapped = policy(GroundingMode::kPartial);
   uncapped.max_instances = 0;
+  uncapped.first_factor = 1e6;  // the bound keeps everything: only the cap can cut
   const SolveResult by_limit = solve(task, task, limited, uncapped);
   EXPECT_EQ(by_limit.status, SearchStatus::kMemoryLimit);
   EXPECT_TRUE(by_limit.grounding.capped);
