@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "flax/ground_task.hpp"
+#include "search/toy_tasks.hpp"
 
 namespace flax::search::heuristics_testing {
 
@@ -41,20 +42,8 @@ inline int add_op(GroundTask& task, std::vector<FactPair> pre, std::vector<FactP
   return task.num_operators() - 1;
 }
 
-// Robot at {A, B, C}, key {floor, held}, door {closed, open}; goal robot at C; starts at A with
-// the key on the floor and the door closed. Operators: 0 pick key (at A), 1 A->B, 2 B->A, 3 open
-// door (at B, key held), 4 B->C (door open), 5 C->B. Optimal cost 4.
-inline GroundTask key_door_task() {
-  GroundTask task = make_task({3, 2, 2});
-  add_op(task, {{0, 0}, {1, 0}}, {{1, 1}});
-  add_op(task, {{0, 0}}, {{0, 1}});
-  add_op(task, {{0, 1}}, {{0, 0}});
-  add_op(task, {{0, 1}, {1, 1}, {2, 0}}, {{2, 1}});
-  add_op(task, {{0, 1}, {2, 1}}, {{0, 2}});
-  add_op(task, {{0, 2}}, {{0, 1}});
-  task.goal = {{0, 2}};
-  return task;
-}
+// The key-and-door task of the search tests (tests/search/toy_tasks.hpp): optimal cost 4.
+using flax::search::testing::key_door_task;
 
 inline bool applicable(const GroundOperator& op, const State& s) {
   for (const FactPair& p : op.preconditions) {
