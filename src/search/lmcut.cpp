@@ -61,11 +61,16 @@ class LmCutHeuristic final : public Heuristic {
     goal_prop_ = relaxed.goal_prop;
     fact_offset_ = relaxed.fact_offset;
     const int32_t ops = relaxed.num_ops;
+    const int32_t task_ops = task.num_operators();
     ops_.resize(ops);
     base_cost_.resize(ops);
     num_pre_.resize(ops);
-    for (int32_t o = 0; o < ops; ++o) {
-      Op& op = ops_[o];
+    // Internal operator i is the task's operator task_ops - 1 - i; the goal operator stays last
+    // (docs/search.md, "LM-cut next to Fast Downward's": the order decides which of several
+    // preconditions of equal h^max becomes a supporter).
+    for (int32_t i = 0; i < ops; ++i) {
+      const int32_t o = i < task_ops ? task_ops - 1 - i : i;
+      Op& op = ops_[i];
       op.pre_begin = static_cast<int32_t>(lists_.size());
       lists_.insert(lists_.end(), relaxed.pre.begin() + relaxed.pre_begin[o],
                     relaxed.pre.begin() + relaxed.pre_begin[o + 1]);
@@ -73,13 +78,12 @@ class LmCutHeuristic final : public Heuristic {
       lists_.insert(lists_.end(), relaxed.eff.begin() + relaxed.eff_begin[o],
                     relaxed.eff.begin() + relaxed.eff_begin[o + 1]);
       op.eff_end = static_cast<int32_t>(lists_.size());
-      base_cost_[o] = static_cast<Value>(relaxed.cost[o]);
-      num_pre_[o] = relaxed.pre_begin[o + 1] - relaxed.pre_begin[o];
+      base_cost_[i] = static_cast<Value>(relaxed.cost[o]);
+      num_pre_[i] = relaxed.pre_begin[o + 1] - relaxed.pre_begin[o];
     }
-    pre_of_begin_ = relaxed.pre_of_begin;
-    pre_of_ = relaxed.pre_of;
-    ach_begin_ = relaxed.ach_begin;
-    ach_ = relaxed.ach;
+    // Per proposition, the operators requiring it and those adding it, in internal order.
+    index_lists(/*effects=*/false, pre_of_begin_, pre_of_);
+    index_lists(/*effects=*/true, ach_begin_, ach_);
     unsatisfied_.resize(ops);
     first_supported_.resize(num_props_);
     hmax_.resize(num_props_);
@@ -123,6 +127,26 @@ class LmCutHeuristic final : public Heuristic {
     Value cost = 0;          // reduced by the cuts found so far
     Value value = 0;         // h^max of the supporter plus the current cost
   };
+
+  // Counting sort of the operators' preconditions (or effects) by proposition: each
+  // proposition's list holds its operators in increasing internal order.
+  void index_lists(bool effects, std::vector<int32_t>& begin, std::vector<int32_t>& index) const {
+    begin.assign(static_cast<size_t>(num_props_) + 1, 0);
+    for (const Op& op : ops_) {
+      const int32_t from = effects ? op.eff_begin : op.pre_begin;
+      const int32_t to = effects ? op.eff_end : op.eff_begin;
+      for (int32_t k = from; k < to; ++k) ++begin[static_cast<size_t>(lists_[k]) + 1];
+    }
+    for (int32_t p = 0; p < num_props_; ++p) begin[p + 1] += begin[p];
+    index.assign(static_cast<size_t>(begin[num_props_]), 0);
+    std::vector<int32_t> fill(begin.begin(), begin.end() - 1);
+    for (int32_t o = 0; o < static_cast<int32_t>(ops_.size()); ++o) {
+      const Op& op = ops_[o];
+      const int32_t from = effects ? op.eff_begin : op.pre_begin;
+      const int32_t to = effects ? op.eff_end : op.eff_begin;
+      for (int32_t k = from; k < to; ++k) index[fill[lists_[k]]++] = o;
+    }
+  }
 
   void relax_effects(const Op& op) {
     const Value value = op.value;
