@@ -412,7 +412,10 @@ void cap_address_space(int64_t megabytes) {
 Deadline engine_deadline(double time_limit, Clock::time_point start) {
   if (std::isinf(time_limit)) return Deadline::never();
   if (time_limit <= 0) return Deadline(Clock::now());
-  const double margin = 0.010 + exit_reserve_seconds();
+  // The teardown after an engine stops (freeing its states and tables, validating) takes up to a
+  // few tens of milliseconds on large searches: 2% of the budget, at most 0.2 s, more margin
+  // keeps the BudgetGuard from ending the process (and the statistics) just before it returns.
+  const double margin = 0.010 + exit_reserve_seconds() + std::min(0.02 * time_limit, 0.2);
   return Deadline(start + std::chrono::duration_cast<Clock::duration>(
                               std::chrono::duration<double>(std::max(time_limit - margin, 0.0))));
 }
