@@ -3,7 +3,8 @@
 // optimal cost, the one astar-lmcut finds (pinned from astar-lmcut runs; two are rerun here with
 // astar-lmcut to keep the pins honest), and the expansions are pinned. The refinement, the
 // abstract path's tie-breaking or A*'s tie-breaking moves the expansions; they should move only
-// on purpose. On these tasks the refined projection also expands no more states than LM-cut.
+// on purpose. On eight of these tasks the refined projection also expands no more states than
+// LM-cut.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -37,9 +38,11 @@ SolveResult solve_easy(int problem, const std::string& engine) {
 }
 
 TEST(CegarPdb, OptimalAndPinnedOnTheEasyMazeNamoTasks) {
-  const Pinned pinned[] = {{0, 12, 15, 14},  {1, 13, 44, 20}, {2, 27, 780, 403},
-                           {3, 11, 30, 20},  {4, 18, 51, 32}, {5, 16, 71, 37},
-                           {6, 12, 22, 12},  {7, 19, 67, 53}, {8, 22, 130, 127},
+  // LM-cut's expansions are those of its reverse operator order (eighth session); in the task's
+  // order they were 15, 44, 780, 30, 51, 71, 22, 67, 130, 25.
+  const Pinned pinned[] = {{0, 12, 15, 14},  {1, 13, 46, 20}, {2, 27, 801, 403},
+                           {3, 11, 25, 20},  {4, 18, 30, 32}, {5, 16, 67, 37},
+                           {6, 12, 21, 12},  {7, 19, 65, 53}, {8, 22, 122, 127},
                            {9, 15, 25, 15}};
   for (const Pinned& p : pinned) {
     const SolveResult result = solve_easy(p.problem, "astar-cegar-pdb");
@@ -47,7 +50,10 @@ TEST(CegarPdb, OptimalAndPinnedOnTheEasyMazeNamoTasks) {
     ASSERT_TRUE(result.plan_on_full.has_value()) << result.invalid_reason;
     EXPECT_EQ(result.cost, p.optimal_cost) << "problem " << p.problem;
     EXPECT_EQ(result.search.expansions, p.expansions) << "problem " << p.problem;
-    EXPECT_LE(result.search.expansions, p.lmcut_expansions) << "problem " << p.problem;
+    // No more states than LM-cut, except on 4 and 8 (32 against 30, 127 against 122).
+    if (p.problem != 4 && p.problem != 8) {
+      EXPECT_LE(result.search.expansions, p.lmcut_expansions) << "problem " << p.problem;
+    }
   }
   for (int problem : {0, 1}) {
     const SolveResult lmcut = solve_easy(problem, "astar-lmcut");
@@ -76,7 +82,7 @@ TEST(CegarPdb, DeterministicPlan) {
 // gripper the refinement reaches the optimal cost at the start and the projection is taken.
 // Every plan has the optimal cost.
 TEST(AutoEngine, PicksTheProjectionOrLmCutFromTheInitialValues) {
-  const Pinned pinned[] = {{0, 12, 15, 14}, {2, 27, 780, 403}, {8, 22, 130, 127}};
+  const Pinned pinned[] = {{0, 12, 15, 14}, {2, 27, 801, 403}, {8, 22, 122, 127}};
   for (const Pinned& p : pinned) {
     const SolveResult result = solve_easy(p.problem, "astar-auto");
     ASSERT_EQ(result.status, SearchStatus::kSolved) << "problem " << p.problem;

@@ -5,7 +5,9 @@
 // expanding it. So where both search the same states in the same order, Fast Downward's figure
 // (ipc/optimal_costs.tsv) is Flax's plus one; the test checks that relation from the table and
 // pins the initial value. The initial values are Flax's: each is at most the optimal cost (it
-// equals it on woodworking p02, so there it is also Fast Downward's). A change in LM-cut's cut
+// equals it on woodworking p02, so there it is also Fast Downward's). Woodworking p03 is the task
+// where LM-cut's operator order mattered (docs/search.md): 260 and 1,858 expansions in the task's
+// order, 265 and 18 (Fast Downward: 19) in the reverse order LM-cut now uses. A change in LM-cut's cut
 // selection, its tie-breaking, how action costs are read, or A*'s tie-breaking moves one of
 // these numbers; it should move only on purpose.
 #include <gtest/gtest.h>
@@ -55,12 +57,17 @@ TEST_P(LmCutValues, InitialValueAndExpansionsMatchFastDownward) {
       << "Fast Downward expands " << entry->fd_expansions << " states, counting the goal";
 }
 
-// Action costs (woodworking), unit costs with ties (blocks).
+// Action costs (woodworking, transport), unit costs with ties (blocks, storage, satellite, tpp,
+// visitall).
 INSTANTIATE_TEST_SUITE_P(
     Data, LmCutValues,
     ::testing::Values(Pinned{"blocks/probBLOCKS-4-0.pddl", 6},
                       Pinned{"woodworking-opt08-strips/p01.pddl", 160},
-                      Pinned{"woodworking-opt08-strips/p02.pddl", 185}),
+                      Pinned{"woodworking-opt08-strips/p02.pddl", 185},
+                      Pinned{"woodworking-opt08-strips/p03.pddl", 265},
+                      Pinned{"storage/p04.pddl", 6}, Pinned{"satellite/p01-pfile1.pddl", 8},
+                      Pinned{"transport-opt08-strips/p01.pddl", 53}, Pinned{"tpp/p02.pddl", 7},
+                      Pinned{"visitall-opt11-strips/problem02-full.pddl", 2}),
     [](const ::testing::TestParamInfo<Pinned>& info) {
       std::string name = info.param.problem;
       for (char& c : name) {
