@@ -12,6 +12,7 @@
 // Every engine honours the Deadline, the memory limit and the node limit, and is deterministic.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -56,6 +57,20 @@ struct SearchStats {
   // empty for the other engines.
   std::string heuristic;
 };
+
+// The counters of the running A* search, readable from another thread: `flax plan`'s budget
+// guard reports them when it must end a search that overran its deadline (docs/hardening.md).
+// A* publishes them only while `enabled` is set (by flax plan, with one search at a time; a
+// portfolio runs several searches at once and leaves it off): at its start, after the initial
+// evaluation and every 256 expansions.
+struct LiveSearchCounters {
+  std::atomic<bool> enabled{false};
+  std::atomic<int64_t> expansions{0};
+  std::atomic<int64_t> evaluations{0};
+  std::atomic<int64_t> generated{0};
+  std::atomic<int64_t> initial_h{-1};
+};
+LiveSearchCounters& live_search_counters();
 
 struct SearchResult {
   SearchStatus status = SearchStatus::kUnsolvable;

@@ -412,9 +412,10 @@ void cap_address_space(int64_t megabytes) {
 Deadline engine_deadline(double time_limit, Clock::time_point start) {
   if (std::isinf(time_limit)) return Deadline::never();
   if (time_limit <= 0) return Deadline(Clock::now());
-  // The teardown after an engine stops (freeing its states and tables, validating) takes up to a
-  // few tens of milliseconds on large searches: 2% of the budget, at most 0.2 s, more margin
-  // keeps the BudgetGuard from ending the process (and the statistics) just before it returns.
+  // An engine can overrun its deadline by tens of milliseconds on a loaded machine (a table of a
+  // million states growing, the teardown of its states and tables): 2% of the budget, at most
+  // 0.2 s, more margin lets it return its statistics before the BudgetGuard ends the process
+  // in most such runs (when not, the guard writes the running A* search's counters).
   const double margin = 0.010 + exit_reserve_seconds() + std::min(0.02 * time_limit, 0.2);
   return Deadline(start + std::chrono::duration_cast<Clock::duration>(
                               std::chrono::duration<double>(std::max(time_limit - margin, 0.0))));
@@ -442,6 +443,14 @@ void report_stopped_at_budget(const PlanOptions& options, const std::string& met
   late.status = RunStatus::kTimeLimit;
   late.exit_code = ExitCode::kOutOfTime;
   late.detail = "stopped at the budget while the method was still running";
+  // The running A* search's counters (one search at a time only; LiveSearchCounters).
+  const LiveSearchCounters& live = live_search_counters();
+  if (live.enabled.load()) {
+    late.search.expansions = live.expansions.load();
+    late.search.evaluations = live.evaluations.load();
+    late.search.generated = live.generated.load();
+    late.search.initial_h = live.initial_h.load();
+  }
   print_result(options, late, task.num_objects(), seconds);
   if (options.stats_json.empty()) return;
   try {
@@ -486,6 +495,7 @@ int run_plan(const PlanOptions& options) {
         guard.reset();
       }
     }
+    live_search_counters().enabled.store(options.threads == 1);
     cap_address_space(options.memory_limit_mb);
     try {
       outcome = plan_with_method(*task, options, inputs, deadline);

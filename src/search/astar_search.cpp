@@ -15,6 +15,15 @@ SearchResult astar_search_unguarded(const GroundTask& task, Heuristic& heuristic
   result.stats.heuristic = heuristic.name();
   StateSpace space(task, limits.deadline);
   LimitChecker checker(limits);
+  LiveSearchCounters& live = live_search_counters();
+  const bool publish = live.enabled.load(std::memory_order_relaxed);
+  auto publish_counters = [&] {
+    live.expansions.store(result.stats.expansions, std::memory_order_relaxed);
+    live.evaluations.store(result.stats.evaluations, std::memory_order_relaxed);
+    live.generated.store(result.stats.generated, std::memory_order_relaxed);
+    live.initial_h.store(result.stats.initial_h, std::memory_order_relaxed);
+  };
+  if (publish) publish_counters();
   auto finish = [&](SearchResult r) {
     r.stats.registered_states = space.num_states();
     r.stats.state_bytes = space.state_bytes();
@@ -45,6 +54,7 @@ SearchResult astar_search_unguarded(const GroundTask& task, Heuristic& heuristic
     };
     const int64_t h0 = timed_evaluate(values, initial);
     if (h0 != kDeadEnd) result.stats.initial_h = h0;
+    if (publish) publish_counters();
     h_cache.push_back(h0);
     if (h0 == kDeadEnd) {
       result.status =
@@ -68,6 +78,7 @@ SearchResult astar_search_unguarded(const GroundTask& task, Heuristic& heuristic
         return finish(std::move(result));
       }
       ++result.stats.expansions;
+      if (publish && (result.stats.expansions & 255) == 0) publish_counters();
       if (auto stop = checker.check(result.stats.expansions)) {
         result.status = *stop;
         return finish(std::move(result));

@@ -63,6 +63,17 @@ int64_t StateSpace::memory_bytes() const {
                               status.capacity() * sizeof(NodeStatus));
 }
 
+}  // namespace flax::search
+
+namespace flax {
+LiveSearchCounters& live_search_counters() {
+  static LiveSearchCounters counters;
+  return counters;
+}
+}  // namespace flax
+
+namespace flax::search {
+
 std::optional<SearchStatus> LimitChecker::check(int64_t expansions) {
   if (limits_.node_limit > 0 && expansions > limits_.node_limit) return SearchStatus::kNodeLimit;
   if (limits_.deadline.expired()) return SearchStatus::kTimeLimit;

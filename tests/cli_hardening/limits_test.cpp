@@ -44,6 +44,28 @@ TEST_F(Limits, ATaskThatCannotBeSolvedInTimeEndsAtItsBudget) {
   EXPECT_GT(wall, 0.2) << "stopped long before its budget";
 }
 
+// A search that runs into its time limit reports how far it got: blind A* on woodworking p03
+// (grounded in a millisecond, far more states than a second holds) writes its expansions to the
+// stats file whether the engine stops itself or the budget guard has to end the process (then
+// with the running search's counters). Before the eighth session the file had zeros whenever
+// the guard fired, which a loaded machine made common.
+TEST_F(Limits, ATimeLimitedSearchWritesItsExpansions) {
+  double wall = 0;
+  const auto start = std::chrono::steady_clock::now();
+  Result run = flax_in(FLAX_SOURCE_DIR,
+                       "plan tests/data/ipc/woodworking-opt08-strips/domain.pddl "
+                       "tests/data/ipc/woodworking-opt08-strips/p03.pddl --method pure --quiet "
+                       "--search astar-blind --time-limit 1 --stats-json " +
+                           quote(path("stats.json")));
+  wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(run.code, 23) << run.err;
+  const std::string stats = slurp(path("stats.json"));
+  EXPECT_NE(stats.find("\"status\": \"time-limit\""), std::string::npos) << stats;
+  EXPECT_EQ(stats.find("\"expansions\": 0,"), std::string::npos) << stats;
+  EXPECT_NE(stats.find("\"expansions\": "), std::string::npos) << stats;
+  EXPECT_LT(wall, 1.0 + 0.5) << "wall " << wall << " s for a 1 s budget";
+}
+
 TEST_F(Limits, GroundingBeyondTheMemoryLimitEndsWithExit22AndAMessage) {
 #if defined(FLAX_SANITIZED)
   GTEST_SKIP() << "RLIMIT_AS (--memory-limit) cannot apply under AddressSanitizer, which "
