@@ -106,9 +106,11 @@ class SweepTest : public ::testing::Test {
     std::error_code ec;
     if (!dir_.empty()) fs::remove_all(dir_, ec);
   }
-  // The sweep: 5 tasks x 1 method x 2 seeds = 10 runs of the real planner, 1 s budgets.
+  // The sweep: 5 tasks x 1 method x 2 seeds = 10 runs of the real planner. Each needs a few
+  // milliseconds; the 10 s budget only keeps a heavily loaded machine from turning a verdict
+  // into a time limit in one of the two runs compared.
   std::string sweep_args() const {
-    return " --suite " + dir_ + "/walk --method pure --seeds 2 --time-limit 1 --no-progress";
+    return " --suite " + dir_ + "/walk --method pure --seeds 2 --time-limit 10 --no-progress";
   }
   std::vector<Row> local_rows() {
     const std::string out = dir_ + "/local.jsonl";
@@ -218,11 +220,16 @@ TEST_F(SweepTest, BadClusterOptionsAreOneLineAndExit2) {
   }
   Result resume = sh(flax() + " bench" + sweep_args() + " --resume --out " + dir_ + "/r.jsonl");
   EXPECT_EQ(resume.exit_code, 2) << resume.output;
-  // The array size from --time: 10 runs of at most 1 + 3 + 1 s, 60 s per task -> 1 task.
-  ASSERT_EQ(sh(flax() + " bench" + sweep_args() + " --slurm --time 1 --out " + sweep).exit_code, 0);
+  // The array size from --time: 10 runs of at most 10 + 3 + 1 s, 60 s per task -> 3 tasks;
+  // 180 s per task -> 1 task.
+  ASSERT_EQ(sh(flax() + " bench" + sweep_args() + " --slurm --time 1 --out " + dir_ + "/three")
+                .exit_code,
+            0);
+  EXPECT_NE(read_text(dir_ + "/three/job.sh").find("#SBATCH --array=0-2\n"), std::string::npos);
+  ASSERT_EQ(sh(flax() + " bench" + sweep_args() + " --slurm --time 3 --out " + sweep).exit_code, 0);
   EXPECT_NE(read_text(sweep + "/job.sh").find("#SBATCH --array=0\n"), std::string::npos);
   // Another sweep into the same folder is refused, the same one is not.
-  EXPECT_EQ(sh(flax() + " bench" + sweep_args() + " --slurm --time 1 --out " + sweep).exit_code, 0);
+  EXPECT_EQ(sh(flax() + " bench" + sweep_args() + " --slurm --time 3 --out " + sweep).exit_code, 0);
   EXPECT_EQ(sh(flax() + " bench" + sweep_args() + " --slurm --array-size 2 --out " + sweep)
                 .exit_code,
             2);
@@ -292,8 +299,9 @@ class SlurmCluster : public SweepTest {
     if (!skip_reason_.empty()) GTEST_SKIP() << skip_reason_;
     SweepTest::SetUp();
   }
-  // Polls squeue until no task of `name` is pending or running.
-  void wait_for(const std::string& name, double seconds = 60) {
+  // Polls squeue until no task of `name` is pending or running (generous: on a loaded 2-core
+  // machine the array's tasks queue behind each other).
+  void wait_for(const std::string& name, double seconds = 180) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (std::chrono::steady_clock::now() < deadline) {
       if (flax::slurm::active_tasks(name).empty()) return;

@@ -412,8 +412,9 @@ TEST(Methods, PrunedLastStepLeavesTheFullTaskAReserve) {
     const StepReport& step = result.steps[i];
     if (step.step != StepKind::kComplement) continue;
     EXPECT_LT(step.objects, task.num_objects());
-    // Deadline polls are every few hundred expansions: generous against a loaded machine.
-    EXPECT_LT(step.started_at + step.seconds, 0.5 * 8.0 + 0.3);
+    // Deadline polls are every few hundred expansions; 1 s of slack for a loaded machine (without
+    // the reserve step 3 would run to 8 s).
+    EXPECT_LT(step.started_at + step.seconds, 0.5 * 8.0 + 1.0);
     if (step.status == SearchStatus::kTimeLimit) {
       ASSERT_EQ(i + 2, result.steps.size()) << "the fallback follows a step 3 out of time";
       EXPECT_EQ(result.steps.back().step, StepKind::kFallback);
