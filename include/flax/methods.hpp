@@ -52,6 +52,11 @@ const std::vector<Method>& all_methods();
 std::vector<std::string> method_names();
 std::string method_list_text();  // "pure, ploi, ploi+comp, ploi+relax or flax"
 
+struct StepReport;
+
+// MethodOptions::probe_nodes's default, for front ends that hold their own copy of the option.
+inline constexpr int64_t kDefaultProbeNodes = 3000;
+
 struct MethodOptions {
   Method method = Method::kFlax;
   std::string engine = kDefaultEngine;  // the symbolic planner used for every attempt
@@ -87,6 +92,10 @@ struct MethodOptions {
   const ComplementaryRules* complementary_rules = nullptr;
   // A stop request ends the call as the deadline does (the portfolio's cancellation).
   std::stop_token stop;
+  // Called on the method's thread with each step as soon as it is recorded (the same reports
+  // and order as MethodResult::steps), so that a caller can tell how far a call got should it
+  // have to end it from outside (`flax plan`'s budget guard). Empty: nothing is called.
+  std::function<void(const StepReport&)> on_step;
   // From the second restricted attempt on, explore the full task once and derive each
   // restriction's grounding from it (flax/ground_restrict.hpp); the result is the same. Off by
   // default: at 15x15 it saves only the exploration (20-30% of a restriction's grounding; the
@@ -107,7 +116,7 @@ struct MethodOptions {
   // pruning can only cost time: on the 10x10 reference suites a pruned subtask that is
   // unsolvable but too large to prove so took whole slices while the full task needed a few
   // hundred expansions. probe_nodes = 0 is the paper's Flax (`flax plan --probe-nodes 0`).
-  int64_t probe_nodes = 3000;
+  int64_t probe_nodes = kDefaultProbeNodes;
   double probe_share = 0.04;
   int probe_max_objects = 300;
   // The engine of the relax step's cut rounds (its rough plan on a task too big to ground whole;

@@ -112,7 +112,7 @@ struct GroundingPolicy {
   int64_t max_instances = 1500000;
   // The engine of a cut round's search (a task past auto_full_below, or any partial round that
   // cut); empty: the caller's SearchOptions::engine, as for a task grounded whole.
-  std::string cut_engine = "";
+  std::string cut_engine{};
   static constexpr int64_t kBytesPerInstance = 700;
 };
 

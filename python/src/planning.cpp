@@ -80,7 +80,7 @@ struct PlanArgs {
   int seed = 0;
   std::string model, relax_rules, comp_rules;
   bool fallback = true;
-  int64_t probe_nodes = MethodOptions{}.probe_nodes;
+  int64_t probe_nodes = kDefaultProbeNodes;
 };
 
 // What the method needs besides the task, resolved as `flax plan` resolves it: explicit files
@@ -528,7 +528,7 @@ void bind_planning(py::module_& m) {
   m.def("methods", &method_names);
   m.def("engines", &search_engines);
   m.def("default_engine", [] { return std::string(kDefaultEngine); });
-  m.def("default_probe_nodes", [] { return MethodOptions{}.probe_nodes; });
+  m.def("default_probe_nodes", [] { return kDefaultProbeNodes; });
 }
 
 }  // namespace flax::python

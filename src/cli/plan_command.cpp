@@ -61,7 +61,7 @@ struct PlanOptions {
   std::string relax_rules;
   std::string comp_rules;
   bool no_fallback = false;
-  int64_t probe_nodes = MethodOptions{}.probe_nodes;  // flax's probe of the full task; 0: none
+  int64_t probe_nodes = kDefaultProbeNodes;  // flax's probe of the full task; 0: none
   double full_probe_fraction = 0.0;  // the full task before the last pruned step; 0: none
   bool explain = false;
   // 1 (the default): the method alone, deterministic; 0: default_threads(), the machine's cores.
@@ -134,10 +134,51 @@ std::function<void(MethodOptions&)> load_inputs_hook(MethodInputs& inputs, const
   };
 }
 
+// The steps a single-method call has finished so far (MethodOptions::on_step), for the budget
+// guard's report: the method's thread appends, the guard's thread copies. A portfolio's members
+// log nothing (their steps interleave; the guard then reports none, as before).
+class StepLog {
+ public:
+  void add(const StepReport& step) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    steps_.push_back(step);
+  }
+  std::vector<StepReport> copy() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return steps_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<StepReport> steps_;
+};
+
+// The outcome's totals over its steps: the last step's grounding, the searches' sums, the last
+// searched task's initial h and heuristic, and (for a proof or a memory cap) its detail.
+void add_steps(PlanOutcome& outcome, std::vector<StepReport> steps, SearchStatus status) {
+  for (const StepReport& step : steps) {
+    outcome.grounding = step.grounding;
+    outcome.grounded = true;
+    outcome.search.expansions += step.search.expansions;
+    outcome.search.evaluations += step.search.evaluations;
+    outcome.search.generated += step.search.generated;
+    outcome.search.registered_states += step.search.registered_states;
+    outcome.search.seconds += step.search.seconds;
+    outcome.search.heuristic_seconds += step.search.heuristic_seconds;
+    outcome.search.initial_h = step.search.initial_h;  // of the last task searched
+    outcome.search.heuristic = step.search.heuristic;
+    outcome.search.state_bytes = step.search.state_bytes;
+    if (status == SearchStatus::kUnsolvable || status == SearchStatus::kMemoryLimit) {
+      outcome.detail = step.detail;
+    }
+  }
+  outcome.steps = std::move(steps);
+}
+
 // Runs the chosen method. Its plan has been validated on the full task, once, by solve() inside
 // the methods layer (flax/solve.hpp); this file trusts that result.
 PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
-                             MethodInputs& inputs, const Deadline& deadline) {
+                             MethodInputs& inputs, const Deadline& deadline, StepLog* log) {
   MethodOptions method_options;
   method_options.method = inputs.method;
   method_options.engine = options.engine;
@@ -155,6 +196,9 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   const auto load_inputs = load_inputs_hook(inputs, *task.domain);
   for (PortfolioMember& member : members) {
     if (member.options.method != Method::kPure) member.prepare = load_inputs;
+  }
+  if (log != nullptr && members.size() == 1) {
+    members[0].options.on_step = [log](const StepReport& step) { log->add(step); };
   }
   PortfolioResult ran = run_portfolio(task, members);
   MethodResult result = std::move(ran.result);
@@ -176,23 +220,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   outcome.model = inputs.model_path;
   outcome.status = run_status(result.status);
   outcome.exit_code = exit_code_for(result.status);
-  for (const StepReport& step : result.steps) {
-    outcome.grounding = step.grounding;
-    outcome.grounded = true;
-    outcome.search.expansions += step.search.expansions;
-    outcome.search.evaluations += step.search.evaluations;
-    outcome.search.generated += step.search.generated;
-    outcome.search.registered_states += step.search.registered_states;
-    outcome.search.seconds += step.search.seconds;
-    outcome.search.heuristic_seconds += step.search.heuristic_seconds;
-    outcome.search.initial_h = step.search.initial_h;  // of the last task searched
-    outcome.search.heuristic = step.search.heuristic;
-    outcome.search.state_bytes = step.search.state_bytes;
-    if (result.status == SearchStatus::kUnsolvable || result.status == SearchStatus::kMemoryLimit) {
-      outcome.detail = step.detail;
-    }
-  }
-  outcome.steps = std::move(result.steps);
+  add_steps(outcome, std::move(result.steps), result.status);
   if (result.status == SearchStatus::kSolved) {
     // The methods layer returns a status "solved" only with a plan that solve() validated on the
     // full task; anything else is a broken contract, never a plan to print.
@@ -430,15 +458,22 @@ PlanOutcome out_of_memory_outcome(const MethodInputs& inputs) {
 }
 
 // What the BudgetGuard writes when it ends the process: the result line and the stats file of a
-// time-limit run, without the statistics of the step that was still running.
+// time-limit run, with the steps that had finished (a single method's; none for a portfolio) but
+// not the statistics of the step that was still running.
 void report_stopped_at_budget(const PlanOptions& options, const std::string& method,
-                              const std::string& model, const LiftedTask& task, double seconds) {
+                              const std::string& model, const LiftedTask& task, double seconds,
+                              const StepLog& log) {
   PlanOutcome late;
   late.method = method;
   late.model = model;
   late.status = RunStatus::kTimeLimit;
   late.exit_code = ExitCode::kOutOfTime;
-  late.detail = "stopped at the budget while the method was still running";
+  add_steps(late, log.copy(), SearchStatus::kTimeLimit);
+  late.detail = late.steps.empty()
+                    ? "stopped at the budget while the method was still running"
+                    : fmt::format("stopped at the budget while the method was still running, "
+                                  "after {} finished step{}",
+                                  late.steps.size(), late.steps.size() == 1 ? "" : "s");
   print_result(options, late, task.num_objects(), seconds);
   if (options.stats_json.empty()) return;
   try {
@@ -455,6 +490,7 @@ int run_plan(const PlanOptions& options) {
 
   std::optional<LiftedTask> task;
   PlanOutcome outcome;
+  StepLog log;  // before the guard, which reads it until the process ends
   std::optional<BudgetGuard> guard;
   try {
     // Validate the engine name before the (possibly long) grounding.
@@ -476,8 +512,8 @@ int run_plan(const PlanOptions& options) {
                                           std::chrono::duration<double>(options.time_limit));
       try {
         guard.emplace(budget_end, [&options, method = std::string(to_string(inputs.method)),
-                                   model = inputs.model_path, loaded, &seconds_so_far] {
-          report_stopped_at_budget(options, method, model, *loaded, seconds_so_far());
+                                   model = inputs.model_path, loaded, &seconds_so_far, &log] {
+          report_stopped_at_budget(options, method, model, *loaded, seconds_so_far(), log);
         });
       } catch (const std::system_error&) {
         guard.reset();
@@ -485,7 +521,7 @@ int run_plan(const PlanOptions& options) {
     }
     cap_address_space(options.memory_limit_mb);
     try {
-      outcome = plan_with_method(*task, options, inputs, deadline);
+      outcome = plan_with_method(*task, options, inputs, deadline, &log);
     } catch (const std::bad_alloc&) {
       outcome = out_of_memory_outcome(inputs);
     }

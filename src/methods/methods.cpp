@@ -266,6 +266,7 @@ class MethodRun {
     last_status_ = outcome.status;
     bool full = report.objects >= task_.num_objects() && report.step != StepKind::kRelax;
     result_.steps.push_back(std::move(report));
+    if (options_.on_step) options_.on_step(result_.steps.back());
     if (outcome.plan_on_full) {
       result_.plan = std::move(outcome.plan_on_full);
       result_.status = SearchStatus::kSolved;

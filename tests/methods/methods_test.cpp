@@ -136,6 +136,30 @@ TEST(Methods, PloiLowersThresholdUntilTheMissingBoxPasses) {
   EXPECT_TRUE(validate(task, *result.plan).valid);
 }
 
+TEST(Methods, OnStepReportsEachStepAsItIsRecorded) {
+  // The same two PLOI attempts as above, seen from outside while the call runs: each report
+  // arrives once, in order, before the call returns, and is the one MethodResult::steps keeps.
+  LiftedTask task = maze(kLightCorridor);
+  MethodOptions options = options_for(Method::kPloi);
+  options.scorer = scorer({{"o11", 0.5}});
+  std::vector<StepReport> seen;
+  options.on_step = [&](const StepReport& step) { seen.push_back(step); };
+  MethodResult result = run_method(task, options);
+  ASSERT_EQ(result.status, SearchStatus::kSolved);
+  ASSERT_EQ(seen.size(), result.steps.size());
+  ASSERT_EQ(seen.size(), 2u);
+  for (size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_EQ(seen[i].step, result.steps[i].step);
+    EXPECT_EQ(seen[i].objects, result.steps[i].objects);
+    EXPECT_EQ(seen[i].status, result.steps[i].status);
+    EXPECT_EQ(seen[i].threshold, result.steps[i].threshold);
+    EXPECT_DOUBLE_EQ(seen[i].started_at, result.steps[i].started_at);
+    EXPECT_EQ(seen[i].search.expansions, result.steps[i].search.expansions);
+  }
+  EXPECT_EQ(seen[0].status, SearchStatus::kUnsolvable);
+  EXPECT_TRUE(seen[1].plan_valid_on_full);
+}
+
 TEST(Methods, RoughPlanRecoversBoxTheGnnMissed) {
   // The GNN misses the heavy box and the pocket under it. Step 1 gets no time, so step 2's rough
   // plan (which pushes the box: the relaxation removes only light boxes) must bring both.
@@ -223,7 +247,8 @@ TEST(Methods, FullTaskProbeRunsBeforeTheLastPrunedStep) {
   // The task of FallbackPlansOnFullTaskWhenFinalTaskFails: step 3's set lacks the light box.
   // With a probe, the full task is tried first (for full_probe_fraction x B) and solves it, so step 3
   // never runs; without one (the default) step 3 fails and the fallback follows.
-  EXPECT_DOUBLE_EQ(MethodOptions{}.full_probe_fraction, 0.0);
+  const MethodOptions defaults;
+  EXPECT_DOUBLE_EQ(defaults.full_probe_fraction, 0.0);
   LiftedTask task = maze(kLightCorridor);
   const int n = 8;
   std::string light_cell = cell(task, 1, 2, n);
@@ -396,7 +421,8 @@ TEST(Methods, PrunedLastStepLeavesTheFullTaskAReserve) {
   // and the fallback must plan with the rest. The reserve is set to half the budget (4 s, the
   // default leaves 2 s here) so that a heavily loaded test machine still has time for the
   // fallback (pure bfws needs about 0.15 s idle).
-  EXPECT_DOUBLE_EQ(MethodOptions{}.final_fraction, 0.75);
+  const MethodOptions defaults;
+  EXPECT_DOUBLE_EQ(defaults.final_fraction, 0.75);
   LiftedTask task = expert_task_0();
   const ImportanceModel model = ImportanceModel::load(
       std::string(FLAX_SOURCE_DIR) + "/data/models/mazenamo.json", "mazenamo");
