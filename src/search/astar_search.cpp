@@ -25,6 +25,13 @@ SearchResult astar_search_unguarded(const GroundTask& task, Heuristic& heuristic
   };
   if (publish) publish_counters();
   auto finish = [&](SearchResult r) {
+    // The result carries the figures from here on; the counters are for a search still running.
+    if (publish) {
+      live.expansions.store(0, std::memory_order_relaxed);
+      live.evaluations.store(0, std::memory_order_relaxed);
+      live.generated.store(0, std::memory_order_relaxed);
+      live.initial_h.store(-1, std::memory_order_relaxed);
+    }
     r.stats.registered_states = space.num_states();
     r.stats.state_bytes = space.state_bytes();
     r.stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
