@@ -147,7 +147,7 @@ flax_room(pddl LINKS fmt::fmt HEADERS lifted_task.hpp errors.hpp names.hpp deadl
 # jsonio: reading JSON other programs wrote, with Flax's errors (file:line:column, JSON paths).
 flax_room(jsonio INTERNAL USES pddl LINKS nlohmann_json::nlohmann_json)
 flax_room(ground USES pddl base HEADERS ground_task.hpp ground_restrict.hpp)
-flax_room(search USES ground base LINKS Threads::Threads)
+flax_room(search USES ground base LINKS Threads::Threads HEADERS expansion_hook.hpp)
 flax_room(plan USES pddl)
 flax_room(learn USES pddl jsonio LINKS Eigen3::Eigen nlohmann_json::nlohmann_json)
 flax_room(rules USES pddl jsonio LINKS nlohmann_json::nlohmann_json)

@@ -77,6 +77,19 @@ struct MethodOptions {
   // caps that loss at its slice for the tasks where the full task would not finish
   // (docs/methods.md, "The full-task probe").
   double full_probe_fraction = 0.0;
+  // With `fallback`: the full task *alongside* the last pruned step instead of after it. From
+  // that step's start the two take turns on one core (each on its own thread, only one running
+  // at a time), `alongside_quantum` expansions each (flax/expansion_hook.hpp); the first plan
+  // ends both, and when one side ends without a plan the other runs alone. The pruned side still
+  // ends at final_fraction x B, the full side at B. So the call costs about twice the faster of
+  // the two instead of the pruned step's whole slice plus the full task: on SokomindPlus a pruned
+  // set that turns a needed clutter box into a wall is unsolvable without a proof in reach
+  // (docs/methods.md, "The full task alongside"). Deterministic: the turns are counted in
+  // expansions, not time. Replaces the full-task probe where both are set; off by default, on
+  // for flax on the domains whose DomainDefaults say so (SokomindPlus). Each side grounds its
+  // own task (no reuse_grounding).
+  bool full_task_alongside = false;
+  int64_t alongside_quantum = 1000;
   // Required by every method but pure: the GNN, or any other scorer (one score in [0, 1] per
   // object of the task, in object-id order). `scorer` wins when both are set.
   const ImportanceModel* model = nullptr;
@@ -170,6 +183,10 @@ struct DomainDefaults {
   std::string display_name;         // "MazeNamo", for messages
   std::string relaxation_rules;     // "rules/mazenamo_relaxation_rules_1.json"
   std::string complementary_rules;  // "rules/mazenamo_complementary_rules.json"
+  // Method options of the domain that differ from MethodOptions' defaults, for flax when the
+  // caller does not set them (docs/adding-a-domain.md, "Defaults"): the full task alongside the
+  // last pruned step (MethodOptions::full_task_alongside).
+  bool full_task_alongside = false;
 };
 
 // MazeNamo, SokomindPlus and DifficultLogistics (whose relaxation rules are Flax's corrected
@@ -211,6 +228,9 @@ struct MethodInputs {
   std::string model_path;
   std::string relax_path, comp_path;  // the rule files loaded, "" when none
   std::string defaulted_to_pure;      // why no method asked for became pure rather than flax
+  // The domain's own method defaults (DomainDefaults), for flax only; the callers apply them
+  // unless their user set the option.
+  bool full_task_alongside = false;
   std::optional<RelaxationRules> relaxation;
   std::optional<ComplementaryRules> complementary;
 };

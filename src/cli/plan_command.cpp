@@ -63,6 +63,9 @@ struct PlanOptions {
   bool no_fallback = false;
   int64_t probe_nodes = MethodOptions{}.probe_nodes;  // flax's probe of the full task; 0: none
   double full_probe_fraction = 0.0;  // the full task before the last pruned step; 0: none
+  // When the full task runs beside the last pruned step: "after" or "alongside"; empty: the
+  // domain's default (DomainDefaults::full_task_alongside: alongside for flax on SokomindPlus).
+  std::string full_task;
   bool explain = false;
   // 1 (the default): the method alone, deterministic; 0: default_threads(), the machine's cores.
   int threads = 1;
@@ -134,6 +137,12 @@ std::function<void(MethodOptions&)> load_inputs_hook(MethodInputs& inputs, const
   };
 }
 
+// --full-task, else the domain's default for the method (MethodInputs::full_task_alongside).
+bool full_task_alongside(const PlanOptions& options, const MethodInputs& inputs) {
+  if (options.full_task.empty()) return inputs.full_task_alongside;
+  return options.full_task == "alongside";
+}
+
 // Runs the chosen method. Its plan has been validated on the full task, once, by solve() inside
 // the methods layer (flax/solve.hpp); this file trusts that result.
 PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
@@ -149,6 +158,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.fallback = !options.no_fallback;
   method_options.probe_nodes = options.probe_nodes;
   method_options.full_probe_fraction = options.full_probe_fraction;
+  method_options.full_task_alongside = full_task_alongside(options, inputs);
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
   const int threads = options.threads > 0 ? options.threads : default_threads();
   std::vector<PortfolioMember> members = portfolio_members(method_options, threads);
@@ -321,6 +331,13 @@ void print_header(const PlanOptions& options, const MethodInputs& inputs) {
   std::string method = to_string(inputs.method);
   if (!inputs.defaulted_to_pure.empty()) {
     method += " (the full task: " + inputs.defaulted_to_pure + ")";
+  }
+  const bool pruned_last_step = inputs.method != Method::kPure && inputs.method != Method::kPloi;
+  if (full_task_alongside(options, inputs) && !options.no_fallback && threads <= 1 &&
+      pruned_last_step) {
+    method += options.full_task.empty()
+                  ? " (the full task alongside the last pruned step: the domain's default)"
+                  : " (the full task alongside the last pruned step)";
   }
   std::vector<std::string> rules;
   if (!inputs.relax_path.empty()) rules.push_back(inputs.relax_path);
@@ -564,6 +581,12 @@ std::function<int()> setup(CLI::App& app) {
                  "with fallback: the full task for this fraction of the budget before a "
                  "method's last pruned step (default 0: none; docs/methods.md)")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--full-task", options->full_task,
+                 "with fallback, when the full task runs beside a method's last pruned step: "
+                 "after it (at 3/4 of the budget) or alongside it (taking turns on one core from "
+                 "the step's start); default: the domain's (alongside for flax on SokomindPlus, "
+                 "after elsewhere; docs/methods.md)")
+      ->check(CLI::IsMember({"after", "alongside"}));
   app.add_flag("--no-fallback", options->no_fallback,
                "paper-faithful: never fall back to the full task when a method would give up");
   app.add_option("--probe-nodes", options->probe_nodes,

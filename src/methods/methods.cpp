@@ -3,11 +3,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
 #include <memory>
+#include <mutex>
+#include <numeric>
+#include <thread>
 
 #include <fmt/format.h>
 
 #include "flax/errors.hpp"
+#include "flax/expansion_hook.hpp"
 #include "flax/ground_restrict.hpp"
 #include "flax/methods.hpp"
 
@@ -66,6 +72,49 @@ constexpr double kThresholdFloor = 1e-6;
 bool is_budget_status(SearchStatus status) {
   return status == SearchStatus::kTimeLimit || status == SearchStatus::kMemoryLimit;
 }
+
+// Two attempts taking turns on one core (MethodOptions::full_task_alongside): side 0 and side 1
+// each run on their own thread, and only the side whose turn it is runs; through its expansion
+// hook a side hands the turn over every `quantum` expansions and waits for it to come back. A
+// side that ends hands the turn over for good, and the other then runs alone. Side 0 starts.
+// The hand-overs are counted in expansions, so which side finishes first does not depend on time.
+class Turns {
+ public:
+  explicit Turns(int64_t quantum) : quantum_(std::max<int64_t>(quantum, 1)) {}
+
+  // Blocks until it is `side`'s turn (or the other side has ended).
+  void wait_for(int side) {
+    std::unique_lock lock(mutex_);
+    ready_.wait(lock, [&] { return turn_ == side || ended_[1 - side]; });
+  }
+
+  // `side`'s expansion hook. count_[side] is only touched by its own thread.
+  void tick(int side) {
+    if (++count_[side] < quantum_) return;
+    count_[side] = 0;
+    std::unique_lock lock(mutex_);
+    if (ended_[1 - side]) return;
+    turn_ = 1 - side;
+    ready_.notify_all();
+    ready_.wait(lock, [&] { return turn_ == side || ended_[1 - side]; });
+  }
+
+  // `side` is done: the other runs alone from now on.
+  void end(int side) {
+    std::lock_guard lock(mutex_);
+    ended_[side] = true;
+    turn_ = 1 - side;
+    ready_.notify_all();
+  }
+
+ private:
+  const int64_t quantum_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  int turn_ = 0;
+  bool ended_[2] = {false, false};
+  int64_t count_[2] = {0, 0};
+};
 
 class MethodRun {
  public:
@@ -255,8 +304,9 @@ class MethodRun {
   // start, which a stopped member must not make the winner wait for).
   bool finished() const { return done_ || budget_.expired(); }
 
-  bool record(StepReport report, SolveResult& outcome) {
-    report.seconds = elapsed() - report.started_at;
+  bool record(StepReport report, SolveResult& outcome,
+              std::optional<double> ended_at = std::nullopt) {
+    report.seconds = ended_at.value_or(elapsed()) - report.started_at;
     report.ground_seconds = outcome.grounding.seconds;
     report.status = outcome.status;
     report.detail = outcome.detail;
@@ -397,6 +447,10 @@ class MethodRun {
     const bool pruned = static_cast<int>(objects.size()) < task_.num_objects();
     const bool reserve = options_.fallback && pruned && options_.final_fraction < 1.0;
     const Deadline deadline = reserve ? boundary(options_.final_fraction) : budget_;
+    if (options_.fallback && pruned && options_.full_task_alongside) {
+      alongside(step, objects, deadline, std::move(added));
+      return;
+    }
     if (options_.fallback && pruned && options_.full_probe_fraction > 0) {
       // The probe: the full task for full_probe_fraction x B, ending no later than the last step's
       // own boundary.
@@ -417,6 +471,91 @@ class MethodRun {
     if (last_status_ == SearchStatus::kMemoryLimit) return;
     if (is_budget_status(last_status_) && !reserve) return;
     attempt_full(StepKind::kFallback);
+  }
+
+  // The last pruned step and the full task taking turns (MethodOptions::full_task_alongside):
+  // the pruned attempt on this thread until `pruned_deadline`, the full task on a second thread
+  // until the budget, one running at a time. Both attempts are recorded here afterwards, the
+  // pruned one first; the full task's as a fallback step (absent when it never got a turn).
+  void alongside(StepKind step, const std::vector<ObjectId>& objects,
+                 const Deadline& pruned_deadline, std::vector<AddedObject> added) {
+    struct Side {
+      StepReport report;
+      SolveResult outcome;
+      bool ran = false;
+      double ended_at = 0.0;
+      std::exception_ptr error;
+    };
+    Side sides[2];
+    sides[0].report.step = step;
+    sides[0].report.added = std::move(added);
+    sides[1].report.step = StepKind::kFallback;
+    std::vector<ObjectId> all(task_.num_objects());
+    std::iota(all.begin(), all.end(), ObjectId{0});
+    // Either side's plan (or the full task's proof) stops the other; so does the caller's stop.
+    std::stop_source stop;
+    std::stop_callback forward(options_.stop, [&stop] { stop.request_stop(); });
+    Turns turns(options_.alongside_quantum);
+    auto run_side = [&](int i, const std::vector<ObjectId>& set, const Deadline& until) {
+      Side& side = sides[i];
+      try {
+        turns.wait_for(i);
+        const Deadline deadline = until.with_stop(stop.get_token());
+        if (!deadline.expired()) {
+          side.ran = true;
+          side.report.started_at = elapsed();
+          ScopedExpansionHook hook([&turns, i] { turns.tick(i); });
+          side.outcome = solve_set(set, deadline, side.report);
+          side.ended_at = elapsed();
+          const bool full_proof = i == 1 && side.outcome.status == SearchStatus::kUnsolvable;
+          if (side.outcome.plan_on_full || full_proof) stop.request_stop();
+        }
+      } catch (...) {
+        side.error = std::current_exception();
+        stop.request_stop();
+      }
+      turns.end(i);
+    };
+    std::thread full_side(run_side, 1, std::cref(all), std::cref(budget_));
+    run_side(0, objects, pruned_deadline);
+    full_side.join();
+    for (Side& side : sides) {
+      if (side.error) std::rethrow_exception(side.error);
+    }
+    for (int i = 0; i < 2; ++i) {
+      Side& side = sides[i];
+      if (!side.ran) continue;
+      const std::vector<ObjectId>& set = i == 0 ? objects : all;
+      if (side.outcome.grounding.partial || side.outcome.grounding.rounds > 1) {
+        too_big_.push_back(set);
+      }
+      side.report.decided_by_check = side.outcome.decided_by_check;
+      if (!result_.plan) {
+        if (i == 0) {
+          in_set_.assign(task_.num_objects(), 0);
+          for (ObjectId o : objects) in_set_[o] = 1;
+        } else {
+          std::fill(in_set_.begin(), in_set_.end(), 1);
+        }
+      }
+      // A plan already taken (the other side's) is kept: record() ends the call on the first.
+      if (result_.plan) side.outcome.plan_on_full.reset();
+      record(std::move(side.report), side.outcome, side.ended_at);
+    }
+  }
+
+  // One attempt's solve() on `objects`, touching nothing of this object but `report` (the
+  // alongside sides run on two threads). No derived grounding.
+  SolveResult solve_set(const std::vector<ObjectId>& objects, const Deadline& deadline,
+                        StepReport& report) const {
+    if (static_cast<int>(objects.size()) >= task_.num_objects()) {
+      report.objects = task_.num_objects();
+      return solve(task_, task_, search_options(deadline), grounding_for(objects));
+    }
+    LiftedTask subtask = task_.restrict(objects);
+    report.objects = subtask.num_objects();
+    return solve(subtask, task_, search_options(deadline), grounding_for(objects),
+                 options_.exhaustive_check);
   }
 
   const LiftedTask& task_;

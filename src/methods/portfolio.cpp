@@ -57,12 +57,16 @@ std::vector<PortfolioMember> portfolio_members(const MethodOptions& chosen, int 
     });
     if (!duplicate) members.push_back(std::move(candidate));
   }
-  // A pure member searches the full task from the start: flax's probe would only repeat it.
+  // A pure member searches the full task from the start: flax's probe, and the full task
+  // alongside the last pruned step, would only repeat it.
   const bool has_pure = std::any_of(members.begin(), members.end(), [](const auto& m) {
     return m.options.method == Method::kPure;
   });
   if (has_pure) {
-    for (PortfolioMember& member : members) member.options.probe_nodes = 0;
+    for (PortfolioMember& member : members) {
+      member.options.probe_nodes = 0;
+      member.options.full_task_alongside = false;
+    }
   }
   return members;
 }

@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <utility>
+
+#include "flax/expansion_hook.hpp"
 
 namespace flax::search {
 
@@ -63,7 +66,31 @@ int64_t StateSpace::memory_bytes() const {
                               status.capacity() * sizeof(NodeStatus));
 }
 
+namespace {
+thread_local const std::function<void()>* expansion_hook = nullptr;
+}  // namespace
+
+}  // namespace flax::search
+
+namespace flax {
+
+ScopedExpansionHook::ScopedExpansionHook(std::function<void()> hook)
+    : hook_(std::move(hook)), outer_(search::expansion_hook) {
+  search::expansion_hook = hook_ ? &hook_ : nullptr;
+}
+
+ScopedExpansionHook::~ScopedExpansionHook() { search::expansion_hook = outer_; }
+
+void run_expansion_hook() {
+  if (search::expansion_hook) (*search::expansion_hook)();
+}
+
+}  // namespace flax
+
+namespace flax::search {
+
 std::optional<SearchStatus> LimitChecker::check(int64_t expansions) {
+  if (expansion_hook) (*expansion_hook)();
   if (limits_.node_limit > 0 && expansions > limits_.node_limit) return SearchStatus::kNodeLimit;
   if (limits_.deadline.expired()) return SearchStatus::kTimeLimit;
   if (limits_.memory_limit_mb > 0 && (calls_++ & 255) == 0) {

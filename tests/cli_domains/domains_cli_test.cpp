@@ -39,7 +39,8 @@ TEST_F(DomainsCli, PlanPicksFlaxWithEachDomainsModelAndRulesAndValidates) {
            " --time-limit 60 --plan-file " + quote(path("soko.plan")));
   ASSERT_EQ(plan.code, 0) << plan.err;
   EXPECT_NE(
-      plan.err.find("flax plan: method flax; model " + source("data/models/sokomindplus.json") +
+      plan.err.find("flax plan: method flax (the full task alongside the last pruned step: the "
+                    "domain's default); model " + source("data/models/sokomindplus.json") +
                     "; rules " + source("data/rules/sokomindplus_relaxation_rules_1.json")),
       std::string::npos)
       << plan.err;
@@ -62,6 +63,63 @@ TEST_F(DomainsCli, PlanPicksFlaxWithEachDomainsModelAndRulesAndValidates) {
       << dl.err;
   // Solved, or honestly out of time on a busy machine; never a wrong plan.
   EXPECT_TRUE(dl.code == 0 || dl.code == 23) << dl.code << dl.err;
+}
+
+TEST_F(DomainsCli, PlanRunsTheFullTaskAlongsideOnSokomindPlusOnlyByDefault) {
+  // SokomindPlus's default (DomainDefaults::full_task_alongside), for flax; `--full-task` wins;
+  // MazeNamo and DifficultLogistics keep MethodOptions' own default (after).
+  const std::string soko = path("soko");
+  const Result gen = flax("generate --domain sokomindplus --size 6 --count 3 --seed 4 --out " +
+                          quote(soko) + " --thresholds 5,10,15 --cap 20 --quiet");
+  ASSERT_EQ(gen.code, 0) << gen.err;
+  const std::string domain = quote(source("data/domains/sokomindplus.pddl"));
+  const std::string task = quote(first_task(soko + "/easy") + ".pddl");
+  const std::string note = "(the full task alongside the last pruned step";
+  const Result by_default = flax("plan " + domain + " " + task + " --time-limit 60");
+  EXPECT_TRUE(by_default.code == 0 || by_default.code == 23) << by_default.err;
+  EXPECT_NE(by_default.err.find("method flax " + note + ": the domain's default); model"),
+            std::string::npos)
+      << by_default.err;
+  const Result after = flax("plan " + domain + " " + task + " --time-limit 60 --full-task after");
+  EXPECT_TRUE(after.code == 0 || after.code == 23) << after.err;
+  EXPECT_NE(after.err.find("flax plan: method flax; model"), std::string::npos) << after.err;
+  EXPECT_EQ(after.err.find(note), std::string::npos) << after.err;
+  // Only flax gets the domain's default; pure and ploi have no pruned last step to pair with.
+  for (const char* method : {"pure", "ploi", "ploi+comp"}) {
+    const Result other =
+        flax("plan " + domain + " " + task + " --time-limit 60 --method " + method);
+    EXPECT_EQ(other.err.find(note), std::string::npos) << method << other.err;
+  }
+  const Result faithful = flax("plan " + domain + " " + task + " --time-limit 60 --no-fallback");
+  EXPECT_EQ(faithful.err.find(note), std::string::npos) << faithful.err;
+  const Result portfolio = flax("plan " + domain + " " + task + " --time-limit 60 --threads 2");
+  EXPECT_EQ(portfolio.err.find(note), std::string::npos) << portfolio.err;
+  const Result bad = flax("plan " + domain + " " + task + " --full-task sideways");
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--full-task"), std::string::npos) << bad.err;
+
+  const std::string maze_domain = quote(source("data/domains/mazenamo.pddl"));
+  const std::string maze = quote(source("data/examples/mazenamo_10x10.pddl"));
+  const Result mazenamo = flax("plan " + maze_domain + " " + maze + " --time-limit 60");
+  ASSERT_EQ(mazenamo.code, 0) << mazenamo.err;
+  EXPECT_NE(mazenamo.err.find("flax plan: method flax; model"), std::string::npos)
+      << mazenamo.err;
+  EXPECT_EQ(mazenamo.err.find(note), std::string::npos) << mazenamo.err;
+  const Result asked =
+      flax("plan " + maze_domain + " " + maze + " --time-limit 60 --full-task alongside");
+  ASSERT_EQ(asked.code, 0) << asked.err;
+  EXPECT_NE(asked.err.find("method flax " + note + "); model"), std::string::npos) << asked.err;
+
+  const std::string logistics = path("logistics");
+  ASSERT_EQ(flax("generate --domain difficultlogistics --count 1 --seed 4 --no-solve --out " +
+                 quote(logistics))
+                .code,
+            0);
+  const Result dl =
+      flax("plan " + quote(source("data/domains/difficultlogistics.pddl")) + " " +
+           quote(logistics + "/generated/difficultlogistics_problem_0.pddl") + " --time-limit 60");
+  EXPECT_NE(dl.err.find("flax plan: method flax; model"), std::string::npos) << dl.err;
+  EXPECT_EQ(dl.err.find(note), std::string::npos) << dl.err;
 }
 
 TEST_F(DomainsCli, GenerateIsTheSameTwiceAndRefusesBadOptions) {

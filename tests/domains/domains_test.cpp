@@ -108,6 +108,7 @@ MethodResult run_with_defaults(const LiftedTask& task, const MethodInputs& input
   options.model = &*inputs.model;
   options.relaxation_rules = &*inputs.relaxation;
   options.complementary_rules = &*inputs.complementary;
+  options.full_task_alongside = inputs.full_task_alongside;  // the domain's own default
   return run_method(task, options);
 }
 
@@ -141,6 +142,26 @@ TEST(DomainDefaults, EachReferenceDomainDefaultsToFlaxWithItsOwnModelAndRules) {
   EXPECT_EQ(std::filesystem::path(resolve_method_inputs(seeded, *domain("sokomindplus")).model_path)
                 .filename(),
             "sokomindplus_seed2.json");
+}
+
+TEST(DomainDefaults, OnlySokomindPlusRunsTheFullTaskAlongsideFlaxsLastPrunedStep) {
+  for (const DomainDefaults& d : shipped_domains()) {
+    EXPECT_EQ(d.full_task_alongside, d.domain == "sokomindplus") << d.domain;
+  }
+  EXPECT_FALSE(domain_defaults("Blocks").full_task_alongside);
+  for (const char* name : {"mazenamo", "sokomindplus", "difficultlogistics"}) {
+    SCOPED_TRACE(name);
+    const bool soko = std::string(name) == "sokomindplus";
+    EXPECT_EQ(locate_method_inputs({}, *domain(name)).full_task_alongside, soko);
+    // flax only: the baselines keep MethodOptions' default.
+    for (const char* method : {"flax", "ploi+comp", "ploi+relax", "ploi", "pure"}) {
+      MethodRequest request;
+      request.method = method;
+      EXPECT_EQ(locate_method_inputs(request, *domain(name)).full_task_alongside,
+                soko && std::string(method) == "flax")
+          << method;
+    }
+  }
 }
 
 TEST(DomainDefaults, ADomainWithoutShippedDataIsPlannedPureAndSaysWhy) {

@@ -14,6 +14,7 @@
 #include "flax/mazenamo.hpp"
 #include "flax/methods.hpp"
 #include "flax/pddl.hpp"
+#include "flax/portfolio.hpp"
 #include "flax/solve.hpp"
 
 namespace flax {
@@ -253,6 +254,126 @@ TEST(Methods, FullTaskProbeRunsBeforeTheLastPrunedStep) {
     options.fallback = false;
     MethodResult faithful = run_method(task, options);
     for (const StepReport& step : faithful.steps) EXPECT_NE(step.step, StepKind::kFallback);
+  }
+}
+
+// The robot goes right to G through X; without X (which the scorer drops) it must go round the
+// block: the pruned task is solvable, but takes more expansions than the full one.
+constexpr const char* kShortcut =
+    "#########\n"
+    "#>.....G#\n"
+    "#.#####.#\n"
+    "#.#####.#\n"
+    "#.#####.#\n"
+    "#.......#\n"
+    "#########\n"
+    "#########\n"
+    "#########\n";
+
+TEST(Methods, FullTaskAlongsideTakesTurnsWithTheLastPrunedStep) {
+  EXPECT_FALSE(MethodOptions{}.full_task_alongside);
+  LiftedTask task = maze(kShortcut);
+  const int n = 9;
+  const std::string shortcut = cell(task, 1, 4, n);
+  ASSERT_TRUE(task.find_object(shortcut).has_value());
+  MethodOptions options = options_for(Method::kPloiComp);
+  options.scorer = scorer({{shortcut, 0.0}});
+  options.step2_fraction = 0.0;  // no PLOI attempt: the complement is the last pruned step
+  options.exhaustive_check.nodes = 0;  // the engine alone decides each side
+  // After (the default): the complement solves it the long way round, nothing else runs.
+  MethodResult after = run_method(task, options);
+  ASSERT_EQ(after.status, SearchStatus::kSolved);
+  ASSERT_EQ(after.steps.size(), 1u);
+  EXPECT_EQ(after.steps[0].step, StepKind::kComplement);
+  EXPECT_LT(after.steps[0].objects, task.num_objects());
+  const int64_t pruned_expansions = after.steps[0].search.expansions;
+
+  // Alongside, one expansion a turn: the full task needs fewer expansions and wins; the
+  // complement, stopped by its plan, is recorded first, the full task as a fallback step that
+  // began before the complement ended.
+  options.full_task_alongside = true;
+  options.alongside_quantum = 1;
+  MethodResult turns = run_method(task, options);
+  ASSERT_EQ(turns.status, SearchStatus::kSolved);
+  ASSERT_TRUE(validate(task, *turns.plan).valid);
+  ASSERT_EQ(turns.steps.size(), 2u);
+  const StepReport& pruned = turns.steps[0];
+  const StepReport& full = turns.steps[1];
+  EXPECT_EQ(pruned.step, StepKind::kComplement);
+  EXPECT_EQ(pruned.status, SearchStatus::kTimeLimit);
+  EXPECT_EQ(full.step, StepKind::kFallback);
+  EXPECT_EQ(full.objects, task.num_objects());
+  EXPECT_EQ(full.status, SearchStatus::kSolved);
+  EXPECT_TRUE(full.plan_valid_on_full);
+  EXPECT_LT(full.started_at, pruned.started_at + pruned.seconds);
+  EXPECT_LT(full.search.expansions, pruned_expansions);
+  // The turns alternate: the stopped complement got about as many expansions as the full task.
+  EXPECT_GE(pruned.search.expansions, full.search.expansions - 1);
+  EXPECT_LE(pruned.search.expansions, full.search.expansions + 2);
+  EXPECT_LT(turns.plan->steps.size(), after.plan->steps.size());
+
+  // Deterministic: counted in expansions, not time.
+  MethodResult again = run_method(task, options);
+  ASSERT_EQ(again.steps.size(), 2u);
+  EXPECT_EQ(again.steps[0].search.expansions, pruned.search.expansions);
+  EXPECT_EQ(again.steps[1].search.expansions, full.search.expansions);
+  ASSERT_TRUE(again.plan.has_value());
+  EXPECT_EQ(again.plan->steps.size(), turns.plan->steps.size());
+
+  // A turn long enough for the complement: it solves in its first turn, the full task never
+  // starts (and is not recorded).
+  options.alongside_quantum = 1000000;
+  MethodResult long_turns = run_method(task, options);
+  ASSERT_EQ(long_turns.status, SearchStatus::kSolved);
+  ASSERT_EQ(long_turns.steps.size(), 1u);
+  EXPECT_EQ(long_turns.steps[0].step, StepKind::kComplement);
+  EXPECT_EQ(long_turns.steps[0].search.expansions, pruned_expansions);
+
+  // Without fallback (paper-faithful), nothing runs beside the last step.
+  options.alongside_quantum = 1;
+  options.fallback = false;
+  MethodResult faithful = run_method(task, options);
+  ASSERT_EQ(faithful.steps.size(), 1u);
+  EXPECT_EQ(faithful.steps[0].step, StepKind::kComplement);
+}
+
+TEST(Methods, FullTaskAlongsideRunsAloneOnceThePrunedSetIsProvedUnsolvable) {
+  // FallbackPlansOnFullTaskWhenFinalTaskFails's task: step 3's set lacks the light box and is
+  // proved unsolvable at once; the full task then solves it, as the fallback after it would.
+  LiftedTask task = maze(kLightCorridor);
+  const int n = 8;
+  std::string light_cell = cell(task, 1, 2, n);
+  std::string light_box = "o" + std::to_string(1 * n + 2 + 1);
+  for (Method m : {Method::kPloiComp, Method::kFlax}) {
+    MethodOptions options = options_for(m);
+    options.scorer = scorer({{light_box, 0.0}, {light_cell, 0.0}});
+    options.step1_fraction = 0.0;
+    options.step2_fraction = 0.0;
+    options.full_task_alongside = true;
+    options.full_probe_fraction = 0.5;  // replaced by the full task alongside
+    MethodResult result = run_method(task, options);
+    ASSERT_EQ(result.status, SearchStatus::kSolved) << to_string(m);
+    EXPECT_TRUE(validate(task, *result.plan).valid);
+    ASSERT_GE(result.steps.size(), 2u);
+    const StepReport& pruned = result.steps[result.steps.size() - 2];
+    EXPECT_EQ(pruned.step, StepKind::kComplement) << to_string(m);
+    EXPECT_EQ(pruned.status, SearchStatus::kUnsolvable) << to_string(m);
+    EXPECT_EQ(result.steps.back().step, StepKind::kFallback);
+    EXPECT_EQ(result.steps.back().objects, task.num_objects());
+    int fallbacks = 0;
+    for (const StepReport& step : result.steps) fallbacks += step.step == StepKind::kFallback;
+    EXPECT_EQ(fallbacks, 1) << to_string(m);
+  }
+}
+
+TEST(Methods, FullTaskAlongsideIsOffInAPortfolioWithAPureMember) {
+  MethodOptions chosen = options_for(Method::kFlax);
+  chosen.full_task_alongside = true;
+  std::vector<PortfolioMember> alone = portfolio_members(chosen, 1);
+  ASSERT_EQ(alone.size(), 1u);
+  EXPECT_TRUE(alone[0].options.full_task_alongside);
+  for (const PortfolioMember& member : portfolio_members(chosen, 2)) {
+    EXPECT_FALSE(member.options.full_task_alongside) << member.name;
   }
 }
 

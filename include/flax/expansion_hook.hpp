@@ -1,0 +1,30 @@
+// A per-thread hook that every search engine calls once per expansion.
+//
+// The methods layer uses it to let two searches take turns on one core (MethodOptions::
+// full_task_alongside, docs/methods.md): each runs on its own thread and, through its hook, hands
+// the core to the other after a fixed number of expansions and waits for its turn to come back.
+// A hook is installed for the current thread only, for the lifetime of a ScopedExpansionHook
+// (nested hooks replace the outer one until they end). It may block; it must not throw. Without
+// one, an expansion pays one thread-local read.
+#pragma once
+
+#include <functional>
+
+namespace flax {
+
+class ScopedExpansionHook {
+ public:
+  explicit ScopedExpansionHook(std::function<void()> hook);
+  ~ScopedExpansionHook();
+  ScopedExpansionHook(const ScopedExpansionHook&) = delete;
+  ScopedExpansionHook& operator=(const ScopedExpansionHook&) = delete;
+
+ private:
+  std::function<void()> hook_;
+  const std::function<void()>* outer_;
+};
+
+// Calls the current thread's hook, if any (the engines' limit check does).
+void run_expansion_hook();
+
+}  // namespace flax
