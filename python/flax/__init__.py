@@ -343,6 +343,9 @@ def plan(domain: Union[Source, Task], problem: Optional[Source] = None,
     probe_nodes  flax: first try the full task for at most this many expansions on tasks of at
                  most 300 objects (None: the default, 3000; 0: no probe, the paper's Flax)
 
+    The domain's own method defaults apply as in `flax plan` (SokomindPlus: flax runs the full
+    task alongside its last pruned step, docs/methods.md "The full task alongside").
+
     The GIL is released while planning. Raises UsageError for a bad argument or a method whose
     model or rules the domain does not ship, ParseError/UnsupportedError/BadInputError for bad
     input; an unsolvable task or a spent budget is a status, not an exception.
