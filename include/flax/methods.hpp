@@ -90,6 +90,10 @@ struct MethodOptions {
   // own task (no reuse_grounding).
   bool full_task_alongside = false;
   int64_t alongside_quantum = 1000;
+  // With full_task_alongside: the full task from step 1 on (after flax's probe), beside the whole
+  // pipeline, not only its last pruned step; the pipeline's steps keep their boundaries, and its
+  // own fallback is the full task already running. Off by default.
+  bool full_task_from_step1 = false;
   // Required by every method but pure: the GNN, or any other scorer (one score in [0, 1] per
   // object of the task, in object-id order). `scorer` wins when both are set.
   const ImportanceModel* model = nullptr;
@@ -185,8 +189,10 @@ struct DomainDefaults {
   std::string complementary_rules;  // "rules/mazenamo_complementary_rules.json"
   // Method options of the domain that differ from MethodOptions' defaults, for flax when the
   // caller does not set them (docs/adding-a-domain.md, "Defaults"): the full task alongside the
-  // last pruned step (MethodOptions::full_task_alongside).
+  // last pruned step (MethodOptions::full_task_alongside), and from step 1 on
+  // (MethodOptions::full_task_from_step1).
   bool full_task_alongside = false;
+  bool full_task_from_step1 = false;
 };
 
 // MazeNamo, SokomindPlus and DifficultLogistics (whose relaxation rules are Flax's corrected
@@ -231,6 +237,7 @@ struct MethodInputs {
   // The domain's own method defaults (DomainDefaults), for flax only; the callers apply them
   // unless their user set the option.
   bool full_task_alongside = false;
+  bool full_task_from_step1 = false;
   std::optional<RelaxationRules> relaxation;
   std::optional<ComplementaryRules> complementary;
 };

@@ -130,6 +130,7 @@ PlanRun run_plan(const LiftedTask& task, const PlanArgs& args) {
   // The domain's own defaults, as `flax plan` applies them (SokomindPlus: the full task alongside
   // flax's last pruned step).
   options.full_task_alongside = run.inputs.full_task_alongside;
+  options.full_task_from_step1 = run.inputs.full_task_from_step1;
   options.model = run.inputs.model ? &*run.inputs.model : nullptr;
   options.relaxation_rules = run.inputs.relaxation ? &*run.inputs.relaxation : nullptr;
   options.complementary_rules = run.inputs.complementary ? &*run.inputs.complementary : nullptr;

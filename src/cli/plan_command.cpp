@@ -140,7 +140,12 @@ std::function<void(MethodOptions&)> load_inputs_hook(MethodInputs& inputs, const
 // --full-task, else the domain's default for the method (MethodInputs::full_task_alongside).
 bool full_task_alongside(const PlanOptions& options, const MethodInputs& inputs) {
   if (options.full_task.empty()) return inputs.full_task_alongside;
-  return options.full_task == "alongside";
+  return options.full_task != "after";
+}
+
+bool full_task_from_step1(const PlanOptions& options, const MethodInputs& inputs) {
+  if (options.full_task.empty()) return inputs.full_task_from_step1;
+  return options.full_task == "throughout";
 }
 
 // Runs the chosen method. Its plan has been validated on the full task, once, by solve() inside
@@ -159,6 +164,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.probe_nodes = options.probe_nodes;
   method_options.full_probe_fraction = options.full_probe_fraction;
   method_options.full_task_alongside = full_task_alongside(options, inputs);
+  method_options.full_task_from_step1 = full_task_from_step1(options, inputs);
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
   const int threads = options.threads > 0 ? options.threads : default_threads();
   std::vector<PortfolioMember> members = portfolio_members(method_options, threads);
@@ -333,11 +339,12 @@ void print_header(const PlanOptions& options, const MethodInputs& inputs) {
     method += " (the full task: " + inputs.defaulted_to_pure + ")";
   }
   const bool pruned_last_step = inputs.method != Method::kPure && inputs.method != Method::kPloi;
+  const bool from_step1 = full_task_from_step1(options, inputs) && inputs.method != Method::kPure;
   if (full_task_alongside(options, inputs) && !options.no_fallback && threads <= 1 &&
-      pruned_last_step) {
-    method += options.full_task.empty()
-                  ? " (the full task alongside the last pruned step: the domain's default)"
-                  : " (the full task alongside the last pruned step)";
+      (pruned_last_step || from_step1)) {
+    method += from_step1 ? " (the full task alongside from step 1"
+                         : " (the full task alongside the last pruned step";
+    method += options.full_task.empty() ? ": the domain's default)" : ")";
   }
   std::vector<std::string> rules;
   if (!inputs.relax_path.empty()) rules.push_back(inputs.relax_path);
@@ -582,11 +589,12 @@ std::function<int()> setup(CLI::App& app) {
                  "method's last pruned step (default 0: none; docs/methods.md)")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--full-task", options->full_task,
-                 "with fallback, when the full task runs beside a method's last pruned step: "
-                 "after it (at 3/4 of the budget) or alongside it (taking turns on one core from "
-                 "the step's start); default: the domain's (alongside for flax on SokomindPlus, "
-                 "after elsewhere; docs/methods.md)")
-      ->check(CLI::IsMember({"after", "alongside"}));
+                 "with fallback, when the full task runs beside a method's pruned steps: after "
+                 "the last one (at 3/4 of the budget), alongside it (taking turns on one core "
+                 "from that step's start) or throughout (alongside from step 1 on); default: "
+                 "the domain's (alongside for flax on SokomindPlus, after elsewhere; "
+                 "docs/methods.md)")
+      ->check(CLI::IsMember({"after", "alongside", "throughout"}));
   app.add_flag("--no-fallback", options->no_fallback,
                "paper-faithful: never fall back to the full task when a method would give up");
   app.add_option("--probe-nodes", options->probe_nodes,

@@ -26,18 +26,18 @@ std::string lower(std::string text) {
 const std::vector<DomainDefaults>& shipped_domains() {
   static const std::vector<DomainDefaults> domains = {
       {"mazenamo", "MazeNamo", "rules/mazenamo_relaxation_rules_1.json",
-       "rules/mazenamo_complementary_rules.json", false},
+       "rules/mazenamo_complementary_rules.json", false, false},
       // The full task alongside the last pruned step: a pruned grid where a clutter box became a
       // wall on a goal box's way is unsolvable without a proof in reach, and step 3 would search
       // it until 3B/4 while the full task often needs a few seconds (docs/methods.md, "The full
       // task alongside"; docs/results/domains-calibrated.md, eighth session).
       {"sokomindplus", "SokomindPlus", "rules/sokomindplus_relaxation_rules_1.json",
-       "rules/sokomindplus_complementary_rules.json", true},
+       "rules/sokomindplus_complementary_rules.json", true, false},
       // The reference relaxation file names `loc-empty`, which the domain does not declare, and
       // is refused; the corrected file marks `ground-free` instead (docs/rules.md).
       {"difficultlogistics", "DifficultLogistics",
        "rules/difficultlogistics_relaxation_rules_1_corrected.json",
-       "rules/difficultlogistics_complementary_rules.json", false},
+       "rules/difficultlogistics_complementary_rules.json", false, false},
   };
   return domains;
 }
@@ -48,7 +48,7 @@ DomainDefaults domain_defaults(const std::string& domain_name) {
     if (known.domain == name) return known;
   }
   return {name, domain_name, "rules/" + name + "_relaxation_rules_1.json",
-          "rules/" + name + "_complementary_rules.json", false};
+          "rules/" + name + "_complementary_rules.json", false, false};
 }
 
 std::optional<std::string> default_model_path(const std::string& domain_name, int seed) {
@@ -123,6 +123,7 @@ MethodInputs locate_method_inputs(const MethodRequest& request, const Domain& do
   }
   const Method method = inputs.method;
   inputs.full_task_alongside = method == Method::kFlax && defaults.full_task_alongside;
+  inputs.full_task_from_step1 = inputs.full_task_alongside && defaults.full_task_from_step1;
   auto require = [&](const std::string& path, const char* what, const std::string& option,
                      const std::string& shipped_file) {
     if (!path.empty()) return;

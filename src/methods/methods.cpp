@@ -128,6 +128,23 @@ class MethodRun {
 
   MethodResult run() {
     check_inputs();
+    if (options_.method == Method::kFlax && probe()) {
+      result_.seconds = elapsed();
+      if (!result_.plan && !done_) result_.status = last_status_;
+      return std::move(result_);
+    }
+    // The full task beside the whole pipeline (full_task_from_step1): on its own thread, taking
+    // turns with this one; `beside` ends it (stops it, waits for it) on every way out.
+    BesideGuard beside(*this);
+    pipeline();
+    beside.finish();
+    result_.seconds = elapsed();
+    if (!result_.plan && !done_) result_.status = last_status_;
+    return std::move(result_);
+  }
+
+ private:
+  void pipeline() {
     switch (options_.method) {
       case Method::kPure:
         attempt_full(StepKind::kFull);
@@ -146,7 +163,6 @@ class MethodRun {
         }
         break;
       case Method::kFlax:
-        if (probe()) break;
         if (!ploi_phase(boundary(options_.step1_fraction)) && !finished()) {
           if (relax_phase(boundary(options_.step2_fraction)) || finished()) break;
           if (rough_plan_failed_ && !options_.fallback) break;
@@ -154,12 +170,102 @@ class MethodRun {
         }
         break;
     }
-    result_.seconds = elapsed();
-    if (!result_.plan && !done_) result_.status = last_status_;
-    return std::move(result_);
   }
 
- private:
+  // The full side beside the whole pipeline (MethodOptions::full_task_from_step1).
+  struct Beside {
+    explicit Beside(int64_t quantum) : turns(quantum) {}
+    Turns turns;               // side 0: the pipeline (this thread), side 1: the full task
+    std::stop_source stop;     // either side's plan (or the full task's proof) ends the other
+    StepReport report;
+    SolveResult outcome;
+    bool ran = false;
+    double ended_at = 0.0;
+    std::exception_ptr error;
+    std::thread thread;
+  };
+
+  class BesideGuard {
+   public:
+    explicit BesideGuard(MethodRun& run) : run_(run) {
+      const MethodOptions& o = run.options_;
+      if (!o.fallback || !o.full_task_alongside || !o.full_task_from_step1 ||
+          o.method == Method::kPure || run.finished()) {
+        return;
+      }
+      run.beside_ = std::make_unique<Beside>(o.alongside_quantum);
+      Beside& side = *run.beside_;
+      forward_.emplace(o.stop, Forward{&side.stop});
+      run.budget_ = run.budget_.with_stop(side.stop.get_token());
+      side.report.step = StepKind::kFallback;
+      side.thread = std::thread([&run, &side] { run.run_beside(side); });
+      hook_.emplace([&side] { side.turns.tick(0); });
+    }
+    ~BesideGuard() { finish(); }
+    BesideGuard(const BesideGuard&) = delete;
+    BesideGuard& operator=(const BesideGuard&) = delete;
+
+    // The pipeline is done: the full side runs alone (or stops, if the pipeline has a plan);
+    // waits for it and records its attempt.
+    void finish() {
+      if (!run_.beside_ || finished_) return;
+      finished_ = true;
+      Beside& side = *run_.beside_;
+      hook_.reset();
+      if (run_.result_.plan || run_.done_ || std::uncaught_exceptions() > 0) side.stop.request_stop();
+      side.turns.end(0);
+      side.thread.join();
+      if (std::uncaught_exceptions() > 0) return;
+      if (side.error) std::rethrow_exception(side.error);
+      if (!side.ran) return;
+      if (side.outcome.grounding.partial || side.outcome.grounding.rounds > 1) {
+        std::vector<ObjectId> all(run_.task_.num_objects());
+        std::iota(all.begin(), all.end(), ObjectId{0});
+        run_.too_big_.push_back(all);
+      }
+      if (run_.result_.plan) {
+        side.outcome.plan_on_full.reset();
+      } else {
+        std::fill(run_.in_set_.begin(), run_.in_set_.end(), 1);
+      }
+      run_.record(std::move(side.report), side.outcome, side.ended_at);
+    }
+
+   private:
+    struct Forward {
+      std::stop_source* stop;
+      void operator()() const { stop->request_stop(); }
+    };
+    MethodRun& run_;
+    std::optional<std::stop_callback<Forward>> forward_;
+    std::optional<ScopedExpansionHook> hook_;
+    bool finished_ = false;
+  };
+
+  // The full side's thread: waits for its first turn, then the full task until the budget.
+  void run_beside(Beside& side) {
+    try {
+      side.turns.wait_for(1);
+      const Deadline deadline = budget_;
+      if (!deadline.expired()) {
+        side.ran = true;
+        side.report.started_at = elapsed();
+        ScopedExpansionHook hook([&side] { side.turns.tick(1); });
+        std::vector<ObjectId> all(task_.num_objects());
+        std::iota(all.begin(), all.end(), ObjectId{0});
+        side.outcome = solve_set(all, deadline, side.report);
+        side.ended_at = elapsed();
+        if (side.outcome.plan_on_full || side.outcome.status == SearchStatus::kUnsolvable) {
+          side.stop.request_stop();
+        }
+      }
+    } catch (...) {
+      side.error = std::current_exception();
+      side.stop.request_stop();
+    }
+    side.turns.end(1);
+  }
+
   void check_inputs() const {
     Method m = options_.method;
     if (!(options_.threshold_decay > 0 && options_.threshold_decay < 1)) {
@@ -447,6 +553,12 @@ class MethodRun {
     const bool pruned = static_cast<int>(objects.size()) < task_.num_objects();
     const bool reserve = options_.fallback && pruned && options_.final_fraction < 1.0;
     const Deadline deadline = reserve ? boundary(options_.final_fraction) : budget_;
+    if (beside_) {
+      // The full task has been running beside the pipeline since step 1: this step runs until
+      // its boundary, and the full task alone after it.
+      attempt(step, objects, deadline, std::move(added), std::nullopt);
+      return;
+    }
     if (options_.fallback && pruned && options_.full_task_alongside) {
       alongside(step, objects, deadline, std::move(added));
       return;
@@ -572,6 +684,7 @@ class MethodRun {
   int restricted_attempts_ = 0;
   std::unique_ptr<FullGrounding> full_grounding_;
   std::vector<std::vector<ObjectId>> too_big_;  // object sets whose exploration passed auto's cap
+  std::unique_ptr<Beside> beside_;  // the full task beside the whole pipeline, when running
   SearchStatus last_status_ = SearchStatus::kTimeLimit;
   MethodResult result_;
 };

@@ -337,6 +337,53 @@ TEST(Methods, FullTaskAlongsideTakesTurnsWithTheLastPrunedStep) {
   EXPECT_EQ(faithful.steps[0].step, StepKind::kComplement);
 }
 
+TEST(Methods, FullTaskFromStep1RunsBesideTheWholePipeline) {
+  EXPECT_FALSE(MethodOptions{}.full_task_from_step1);
+  LiftedTask task = maze(kShortcut);
+  const int n = 9;
+  const std::string shortcut = cell(task, 1, 4, n);
+  for (Method m : {Method::kPloi, Method::kFlax}) {
+    SCOPED_TRACE(to_string(m));
+    MethodOptions options = options_for(m);
+    options.scorer = scorer({{shortcut, 0.0}});
+    options.exhaustive_check.nodes = 0;
+    options.full_task_alongside = true;
+    // Beside the last pruned step only: PLOI's first set solves it the long way (step 1).
+    MethodResult last_step = run_method(task, options);
+    ASSERT_EQ(last_step.status, SearchStatus::kSolved);
+    ASSERT_EQ(last_step.steps.size(), 1u);
+    EXPECT_EQ(last_step.steps[0].step, StepKind::kPloi);
+    // From step 1, one expansion a turn: the full task wins beside PLOI's first attempt, and no
+    // later step runs.
+    options.full_task_from_step1 = true;
+    options.alongside_quantum = 1;
+    MethodResult beside = run_method(task, options);
+    ASSERT_EQ(beside.status, SearchStatus::kSolved);
+    ASSERT_TRUE(validate(task, *beside.plan).valid);
+    ASSERT_EQ(beside.steps.size(), 2u);
+    EXPECT_EQ(beside.steps[0].step, StepKind::kPloi);
+    EXPECT_EQ(beside.steps[0].status, SearchStatus::kTimeLimit);
+    EXPECT_EQ(beside.steps[1].step, StepKind::kFallback);
+    EXPECT_EQ(beside.steps[1].objects, task.num_objects());
+    EXPECT_EQ(beside.steps[1].status, SearchStatus::kSolved);
+    EXPECT_LT(beside.steps[1].started_at, beside.steps[0].started_at + beside.steps[0].seconds);
+    EXPECT_LT(beside.steps[1].search.expansions, last_step.steps[0].search.expansions);
+    MethodResult again = run_method(task, options);
+    ASSERT_EQ(again.steps.size(), 2u);
+    EXPECT_EQ(again.steps[0].search.expansions, beside.steps[0].search.expansions);
+    EXPECT_EQ(again.steps[1].search.expansions, beside.steps[1].search.expansions);
+    // Long turns: PLOI solves in its first; the full side never starts and is not recorded.
+    options.alongside_quantum = 1000000;
+    MethodResult long_turns = run_method(task, options);
+    ASSERT_EQ(long_turns.steps.size(), 1u);
+    EXPECT_EQ(long_turns.steps[0].step, StepKind::kPloi);
+    // Without fallback, nothing beside.
+    options.alongside_quantum = 1;
+    options.fallback = false;
+    EXPECT_EQ(run_method(task, options).steps.size(), 1u);
+  }
+}
+
 TEST(Methods, FullTaskAlongsideRunsAloneOnceThePrunedSetIsProvedUnsolvable) {
   // FallbackPlansOnFullTaskWhenFinalTaskFails's task: step 3's set lacks the light box and is
   // proved unsolvable at once; the full task then solves it, as the fallback after it would.
