@@ -27,12 +27,13 @@ const std::vector<DomainDefaults>& shipped_domains() {
   static const std::vector<DomainDefaults> domains = {
       {"mazenamo", "MazeNamo", "rules/mazenamo_relaxation_rules_1.json",
        "rules/mazenamo_complementary_rules.json", false, false},
-      // The full task alongside the last pruned step: a pruned grid where a clutter box became a
-      // wall on a goal box's way is unsolvable without a proof in reach, and step 3 would search
-      // it until 3B/4 while the full task often needs a few seconds (docs/methods.md, "The full
-      // task alongside"; docs/results/domains-calibrated.md, eighth session).
+      // The full task alongside the pipeline from step 1 on: a pruned grid where a clutter box
+      // became a wall on a goal box's way is unsolvable without a proof in reach, and PLOI's last
+      // attempt (until B/6) and step 3 (until 3B/4) would search it while the full task often
+      // needs a few seconds (docs/methods.md, "The full task alongside";
+      // docs/results/domains-calibrated.md, eighth session).
       {"sokomindplus", "SokomindPlus", "rules/sokomindplus_relaxation_rules_1.json",
-       "rules/sokomindplus_complementary_rules.json", true, false},
+       "rules/sokomindplus_complementary_rules.json", true, true},
       // The reference relaxation file names `loc-empty`, which the domain does not declare, and
       // is refused; the corrected file marks `ground-free` instead (docs/rules.md).
       {"difficultlogistics", "DifficultLogistics",

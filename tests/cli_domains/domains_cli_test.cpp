@@ -39,7 +39,7 @@ TEST_F(DomainsCli, PlanPicksFlaxWithEachDomainsModelAndRulesAndValidates) {
            " --time-limit 60 --plan-file " + quote(path("soko.plan")));
   ASSERT_EQ(plan.code, 0) << plan.err;
   EXPECT_NE(
-      plan.err.find("flax plan: method flax (the full task alongside the last pruned step: the "
+      plan.err.find("flax plan: method flax (the full task alongside from step 1: the "
                     "domain's default); model " + source("data/models/sokomindplus.json") +
                     "; rules " + source("data/rules/sokomindplus_relaxation_rules_1.json")),
       std::string::npos)
@@ -66,7 +66,8 @@ TEST_F(DomainsCli, PlanPicksFlaxWithEachDomainsModelAndRulesAndValidates) {
 }
 
 TEST_F(DomainsCli, PlanRunsTheFullTaskAlongsideOnSokomindPlusOnlyByDefault) {
-  // SokomindPlus's default (DomainDefaults::full_task_alongside), for flax; `--full-task` wins;
+  // SokomindPlus's default (DomainDefaults::full_task_alongside and full_task_from_step1: the
+  // full task beside the whole pipeline), for flax; `--full-task` wins;
   // MazeNamo and DifficultLogistics keep MethodOptions' own default (after).
   const std::string soko = path("soko");
   const Result gen = flax("generate --domain sokomindplus --size 6 --count 3 --seed 4 --out " +
@@ -74,17 +75,24 @@ TEST_F(DomainsCli, PlanRunsTheFullTaskAlongsideOnSokomindPlusOnlyByDefault) {
   ASSERT_EQ(gen.code, 0) << gen.err;
   const std::string domain = quote(source("data/domains/sokomindplus.pddl"));
   const std::string task = quote(first_task(soko + "/easy") + ".pddl");
-  const std::string note = "(the full task alongside the last pruned step";
+  const std::string note = "(the full task alongside";
   const Result by_default = flax("plan " + domain + " " + task + " --time-limit 60");
   EXPECT_TRUE(by_default.code == 0 || by_default.code == 23) << by_default.err;
-  EXPECT_NE(by_default.err.find("method flax " + note + ": the domain's default); model"),
+  EXPECT_NE(by_default.err.find("method flax " + note + " from step 1: the domain's default); "
+                                "model"),
             std::string::npos)
       << by_default.err;
+  const Result last_step =
+      flax("plan " + domain + " " + task + " --time-limit 60 --full-task alongside");
+  EXPECT_TRUE(last_step.code == 0 || last_step.code == 23) << last_step.err;
+  EXPECT_NE(last_step.err.find("method flax " + note + " the last pruned step); model"),
+            std::string::npos)
+      << last_step.err;
   const Result after = flax("plan " + domain + " " + task + " --time-limit 60 --full-task after");
   EXPECT_TRUE(after.code == 0 || after.code == 23) << after.err;
   EXPECT_NE(after.err.find("flax plan: method flax; model"), std::string::npos) << after.err;
   EXPECT_EQ(after.err.find(note), std::string::npos) << after.err;
-  // Only flax gets the domain's default; pure and ploi have no pruned last step to pair with.
+  // Only flax gets the domain's default (the baselines keep MethodOptions' own).
   for (const char* method : {"pure", "ploi", "ploi+comp"}) {
     const Result other =
         flax("plan " + domain + " " + task + " --time-limit 60 --method " + method);
@@ -108,7 +116,9 @@ TEST_F(DomainsCli, PlanRunsTheFullTaskAlongsideOnSokomindPlusOnlyByDefault) {
   const Result asked =
       flax("plan " + maze_domain + " " + maze + " --time-limit 60 --full-task alongside");
   ASSERT_EQ(asked.code, 0) << asked.err;
-  EXPECT_NE(asked.err.find("method flax " + note + "); model"), std::string::npos) << asked.err;
+  EXPECT_NE(asked.err.find("method flax " + note + " the last pruned step); model"),
+            std::string::npos)
+      << asked.err;
 
   const std::string logistics = path("logistics");
   ASSERT_EQ(flax("generate --domain difficultlogistics --count 1 --seed 4 --no-solve --out " +

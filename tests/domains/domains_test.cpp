@@ -147,19 +147,22 @@ TEST(DomainDefaults, EachReferenceDomainDefaultsToFlaxWithItsOwnModelAndRules) {
 TEST(DomainDefaults, OnlySokomindPlusRunsTheFullTaskAlongsideFlaxsLastPrunedStep) {
   for (const DomainDefaults& d : shipped_domains()) {
     EXPECT_EQ(d.full_task_alongside, d.domain == "sokomindplus") << d.domain;
+    EXPECT_EQ(d.full_task_from_step1, d.domain == "sokomindplus") << d.domain;
   }
   EXPECT_FALSE(domain_defaults("Blocks").full_task_alongside);
+  EXPECT_FALSE(domain_defaults("Blocks").full_task_from_step1);
   for (const char* name : {"mazenamo", "sokomindplus", "difficultlogistics"}) {
     SCOPED_TRACE(name);
     const bool soko = std::string(name) == "sokomindplus";
     EXPECT_EQ(locate_method_inputs({}, *domain(name)).full_task_alongside, soko);
+    EXPECT_EQ(locate_method_inputs({}, *domain(name)).full_task_from_step1, soko);
     // flax only: the baselines keep MethodOptions' default.
     for (const char* method : {"flax", "ploi+comp", "ploi+relax", "ploi", "pure"}) {
       MethodRequest request;
       request.method = method;
-      EXPECT_EQ(locate_method_inputs(request, *domain(name)).full_task_alongside,
-                soko && std::string(method) == "flax")
-          << method;
+      const MethodInputs inputs = locate_method_inputs(request, *domain(name));
+      EXPECT_EQ(inputs.full_task_alongside, soko && std::string(method) == "flax") << method;
+      EXPECT_EQ(inputs.full_task_from_step1, soko && std::string(method) == "flax") << method;
     }
   }
 }
