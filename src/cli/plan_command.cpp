@@ -63,6 +63,9 @@ struct PlanOptions {
   bool no_fallback = false;
   int64_t probe_nodes = kDefaultProbeNodes;  // flax's probe of the full task; 0: none
   double full_probe_fraction = 0.0;  // the full task before the last pruned step; 0: none
+  // When the full task runs beside the last pruned step: "after" or "alongside"; empty: the
+  // domain's default (DomainDefaults::full_task_alongside: alongside for flax on SokomindPlus).
+  std::string full_task;
   bool explain = false;
   // 1 (the default): the method alone, deterministic; 0: default_threads(), the machine's cores.
   int threads = 1;
@@ -175,6 +178,17 @@ void add_steps(PlanOutcome& outcome, std::vector<StepReport> steps, SearchStatus
   outcome.steps = std::move(steps);
 }
 
+// --full-task, else the domain's default for the method (MethodInputs::full_task_alongside).
+bool full_task_alongside(const PlanOptions& options, const MethodInputs& inputs) {
+  if (options.full_task.empty()) return inputs.full_task_alongside;
+  return options.full_task != "after";
+}
+
+bool full_task_from_step1(const PlanOptions& options, const MethodInputs& inputs) {
+  if (options.full_task.empty()) return inputs.full_task_from_step1;
+  return options.full_task == "throughout";
+}
+
 // Runs the chosen method. Its plan has been validated on the full task, once, by solve() inside
 // the methods layer (flax/solve.hpp); this file trusts that result.
 PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
@@ -190,6 +204,8 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.fallback = !options.no_fallback;
   method_options.probe_nodes = options.probe_nodes;
   method_options.full_probe_fraction = options.full_probe_fraction;
+  method_options.full_task_alongside = full_task_alongside(options, inputs);
+  method_options.full_task_from_step1 = full_task_from_step1(options, inputs);
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
   const int threads = options.threads > 0 ? options.threads : default_threads();
   std::vector<PortfolioMember> members = portfolio_members(method_options, threads);
@@ -349,6 +365,14 @@ void print_header(const PlanOptions& options, const MethodInputs& inputs) {
   std::string method = to_string(inputs.method);
   if (!inputs.defaulted_to_pure.empty()) {
     method += " (the full task: " + inputs.defaulted_to_pure + ")";
+  }
+  const bool pruned_last_step = inputs.method != Method::kPure && inputs.method != Method::kPloi;
+  const bool from_step1 = full_task_from_step1(options, inputs) && inputs.method != Method::kPure;
+  if (full_task_alongside(options, inputs) && !options.no_fallback && threads <= 1 &&
+      (pruned_last_step || from_step1)) {
+    method += from_step1 ? " (the full task alongside from step 1"
+                         : " (the full task alongside the last pruned step";
+    method += options.full_task.empty() ? ": the domain's default)" : ")";
   }
   std::vector<std::string> rules;
   if (!inputs.relax_path.empty()) rules.push_back(inputs.relax_path);
@@ -614,6 +638,13 @@ std::function<int()> setup(CLI::App& app) {
                  "with fallback: the full task for this fraction of the budget before a "
                  "method's last pruned step (default 0: none; docs/methods.md)")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--full-task", options->full_task,
+                 "with fallback, when the full task runs beside a method's pruned steps: after "
+                 "the last one (at 3/4 of the budget), alongside it (taking turns on one core "
+                 "from that step's start) or throughout (alongside from step 1 on); default: "
+                 "the domain's (alongside for flax on SokomindPlus, after elsewhere; "
+                 "docs/methods.md)")
+      ->check(CLI::IsMember({"after", "alongside", "throughout"}));
   app.add_flag("--no-fallback", options->no_fallback,
                "paper-faithful: never fall back to the full task when a method would give up");
   app.add_option("--probe-nodes", options->probe_nodes,

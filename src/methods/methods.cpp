@@ -3,11 +3,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
 #include <memory>
+#include <mutex>
+#include <numeric>
+#include <thread>
 
 #include <fmt/format.h>
 
 #include "flax/errors.hpp"
+#include "flax/expansion_hook.hpp"
 #include "flax/ground_restrict.hpp"
 #include "flax/methods.hpp"
 
@@ -67,6 +73,49 @@ bool is_budget_status(SearchStatus status) {
   return status == SearchStatus::kTimeLimit || status == SearchStatus::kMemoryLimit;
 }
 
+// Two attempts taking turns on one core (MethodOptions::full_task_alongside): side 0 and side 1
+// each run on their own thread, and only the side whose turn it is runs; through its expansion
+// hook a side hands the turn over every `quantum` expansions and waits for it to come back. A
+// side that ends hands the turn over for good, and the other then runs alone. Side 0 starts.
+// The hand-overs are counted in expansions, so which side finishes first does not depend on time.
+class Turns {
+ public:
+  explicit Turns(int64_t quantum) : quantum_(std::max<int64_t>(quantum, 1)) {}
+
+  // Blocks until it is `side`'s turn (or the other side has ended).
+  void wait_for(int side) {
+    std::unique_lock lock(mutex_);
+    ready_.wait(lock, [&] { return turn_ == side || ended_[1 - side]; });
+  }
+
+  // `side`'s expansion hook. count_[side] is only touched by its own thread.
+  void tick(int side) {
+    if (++count_[side] < quantum_) return;
+    count_[side] = 0;
+    std::unique_lock lock(mutex_);
+    if (ended_[1 - side]) return;
+    turn_ = 1 - side;
+    ready_.notify_all();
+    ready_.wait(lock, [&] { return turn_ == side || ended_[1 - side]; });
+  }
+
+  // `side` is done: the other runs alone from now on.
+  void end(int side) {
+    std::lock_guard lock(mutex_);
+    ended_[side] = true;
+    turn_ = 1 - side;
+    ready_.notify_all();
+  }
+
+ private:
+  const int64_t quantum_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  int turn_ = 0;
+  bool ended_[2] = {false, false};
+  int64_t count_[2] = {0, 0};
+};
+
 class MethodRun {
  public:
   MethodRun(const LiftedTask& task, const MethodOptions& options)
@@ -79,6 +128,23 @@ class MethodRun {
 
   MethodResult run() {
     check_inputs();
+    if (options_.method == Method::kFlax && probe()) {
+      result_.seconds = elapsed();
+      if (!result_.plan && !done_) result_.status = last_status_;
+      return std::move(result_);
+    }
+    // The full task beside the whole pipeline (full_task_from_step1): on its own thread, taking
+    // turns with this one; `beside` ends it (stops it, waits for it) on every way out.
+    BesideGuard beside(*this);
+    pipeline();
+    beside.finish();
+    result_.seconds = elapsed();
+    if (!result_.plan && !done_) result_.status = last_status_;
+    return std::move(result_);
+  }
+
+ private:
+  void pipeline() {
     switch (options_.method) {
       case Method::kPure:
         attempt_full(StepKind::kFull);
@@ -97,7 +163,6 @@ class MethodRun {
         }
         break;
       case Method::kFlax:
-        if (probe()) break;
         if (!ploi_phase(boundary(options_.step1_fraction)) && !finished()) {
           if (relax_phase(boundary(options_.step2_fraction)) || finished()) break;
           if (rough_plan_failed_ && !options_.fallback) break;
@@ -105,12 +170,102 @@ class MethodRun {
         }
         break;
     }
-    result_.seconds = elapsed();
-    if (!result_.plan && !done_) result_.status = last_status_;
-    return std::move(result_);
   }
 
- private:
+  // The full side beside the whole pipeline (MethodOptions::full_task_from_step1).
+  struct Beside {
+    explicit Beside(int64_t quantum) : turns(quantum) {}
+    Turns turns;               // side 0: the pipeline (this thread), side 1: the full task
+    std::stop_source stop;     // either side's plan (or the full task's proof) ends the other
+    StepReport report;
+    SolveResult outcome;
+    bool ran = false;
+    double ended_at = 0.0;
+    std::exception_ptr error;
+    std::thread thread;
+  };
+
+  class BesideGuard {
+   public:
+    explicit BesideGuard(MethodRun& run) : run_(run) {
+      const MethodOptions& o = run.options_;
+      if (!o.fallback || !o.full_task_alongside || !o.full_task_from_step1 ||
+          o.method == Method::kPure || run.finished()) {
+        return;
+      }
+      run.beside_ = std::make_unique<Beside>(o.alongside_quantum);
+      Beside& side = *run.beside_;
+      forward_.emplace(o.stop, Forward{&side.stop});
+      run.budget_ = run.budget_.with_stop(side.stop.get_token());
+      side.report.step = StepKind::kFallback;
+      side.thread = std::thread([&run, &side] { run.run_beside(side); });
+      hook_.emplace([&side] { side.turns.tick(0); });
+    }
+    ~BesideGuard() { finish(); }
+    BesideGuard(const BesideGuard&) = delete;
+    BesideGuard& operator=(const BesideGuard&) = delete;
+
+    // The pipeline is done: the full side runs alone (or stops, if the pipeline has a plan);
+    // waits for it and records its attempt.
+    void finish() {
+      if (!run_.beside_ || finished_) return;
+      finished_ = true;
+      Beside& side = *run_.beside_;
+      hook_.reset();
+      if (run_.result_.plan || run_.done_ || std::uncaught_exceptions() > 0) side.stop.request_stop();
+      side.turns.end(0);
+      side.thread.join();
+      if (std::uncaught_exceptions() > 0) return;
+      if (side.error) std::rethrow_exception(side.error);
+      if (!side.ran) return;
+      if (side.outcome.grounding.partial || side.outcome.grounding.rounds > 1) {
+        std::vector<ObjectId> all(run_.task_.num_objects());
+        std::iota(all.begin(), all.end(), ObjectId{0});
+        run_.too_big_.push_back(all);
+      }
+      if (run_.result_.plan) {
+        side.outcome.plan_on_full.reset();
+      } else {
+        std::fill(run_.in_set_.begin(), run_.in_set_.end(), 1);
+      }
+      run_.record(std::move(side.report), side.outcome, side.ended_at);
+    }
+
+   private:
+    struct Forward {
+      std::stop_source* stop;
+      void operator()() const { stop->request_stop(); }
+    };
+    MethodRun& run_;
+    std::optional<std::stop_callback<Forward>> forward_;
+    std::optional<ScopedExpansionHook> hook_;
+    bool finished_ = false;
+  };
+
+  // The full side's thread: waits for its first turn, then the full task until the budget.
+  void run_beside(Beside& side) {
+    try {
+      side.turns.wait_for(1);
+      const Deadline deadline = budget_;
+      if (!deadline.expired()) {
+        side.ran = true;
+        side.report.started_at = elapsed();
+        ScopedExpansionHook hook([&side] { side.turns.tick(1); });
+        std::vector<ObjectId> all(task_.num_objects());
+        std::iota(all.begin(), all.end(), ObjectId{0});
+        side.outcome = solve_set(all, deadline, side.report);
+        side.ended_at = elapsed();
+        if (side.outcome.plan_on_full || side.outcome.status == SearchStatus::kUnsolvable) {
+          side.stop.request_stop();
+        }
+      }
+    } catch (...) {
+      side.error = std::current_exception();
+      side.stop.request_stop();
+    }
+    side.turns.end(1);
+  }
+
   void check_inputs() const {
     Method m = options_.method;
     if (!(options_.threshold_decay > 0 && options_.threshold_decay < 1)) {
@@ -255,8 +410,9 @@ class MethodRun {
   // start, which a stopped member must not make the winner wait for).
   bool finished() const { return done_ || budget_.expired(); }
 
-  bool record(StepReport report, SolveResult& outcome) {
-    report.seconds = elapsed() - report.started_at;
+  bool record(StepReport report, SolveResult& outcome,
+              std::optional<double> ended_at = std::nullopt) {
+    report.seconds = ended_at.value_or(elapsed()) - report.started_at;
     report.ground_seconds = outcome.grounding.seconds;
     report.status = outcome.status;
     report.detail = outcome.detail;
@@ -398,6 +554,16 @@ class MethodRun {
     const bool pruned = static_cast<int>(objects.size()) < task_.num_objects();
     const bool reserve = options_.fallback && pruned && options_.final_fraction < 1.0;
     const Deadline deadline = reserve ? boundary(options_.final_fraction) : budget_;
+    if (beside_) {
+      // The full task has been running beside the pipeline since step 1: this step runs until
+      // its boundary, and the full task alone after it.
+      attempt(step, objects, deadline, std::move(added), std::nullopt);
+      return;
+    }
+    if (options_.fallback && pruned && options_.full_task_alongside) {
+      alongside(step, objects, deadline, std::move(added));
+      return;
+    }
     if (options_.fallback && pruned && options_.full_probe_fraction > 0) {
       // The probe: the full task for full_probe_fraction x B, ending no later than the last step's
       // own boundary.
@@ -420,6 +586,91 @@ class MethodRun {
     attempt_full(StepKind::kFallback);
   }
 
+  // The last pruned step and the full task taking turns (MethodOptions::full_task_alongside):
+  // the pruned attempt on this thread until `pruned_deadline`, the full task on a second thread
+  // until the budget, one running at a time. Both attempts are recorded here afterwards, the
+  // pruned one first; the full task's as a fallback step (absent when it never got a turn).
+  void alongside(StepKind step, const std::vector<ObjectId>& objects,
+                 const Deadline& pruned_deadline, std::vector<AddedObject> added) {
+    struct Side {
+      StepReport report;
+      SolveResult outcome;
+      bool ran = false;
+      double ended_at = 0.0;
+      std::exception_ptr error;
+    };
+    Side sides[2];
+    sides[0].report.step = step;
+    sides[0].report.added = std::move(added);
+    sides[1].report.step = StepKind::kFallback;
+    std::vector<ObjectId> all(task_.num_objects());
+    std::iota(all.begin(), all.end(), ObjectId{0});
+    // Either side's plan (or the full task's proof) stops the other; so does the caller's stop.
+    std::stop_source stop;
+    std::stop_callback forward(options_.stop, [&stop] { stop.request_stop(); });
+    Turns turns(options_.alongside_quantum);
+    auto run_side = [&](int i, const std::vector<ObjectId>& set, const Deadline& until) {
+      Side& side = sides[i];
+      try {
+        turns.wait_for(i);
+        const Deadline deadline = until.with_stop(stop.get_token());
+        if (!deadline.expired()) {
+          side.ran = true;
+          side.report.started_at = elapsed();
+          ScopedExpansionHook hook([&turns, i] { turns.tick(i); });
+          side.outcome = solve_set(set, deadline, side.report);
+          side.ended_at = elapsed();
+          const bool full_proof = i == 1 && side.outcome.status == SearchStatus::kUnsolvable;
+          if (side.outcome.plan_on_full || full_proof) stop.request_stop();
+        }
+      } catch (...) {
+        side.error = std::current_exception();
+        stop.request_stop();
+      }
+      turns.end(i);
+    };
+    std::thread full_side(run_side, 1, std::cref(all), std::cref(budget_));
+    run_side(0, objects, pruned_deadline);
+    full_side.join();
+    for (Side& side : sides) {
+      if (side.error) std::rethrow_exception(side.error);
+    }
+    for (int i = 0; i < 2; ++i) {
+      Side& side = sides[i];
+      if (!side.ran) continue;
+      const std::vector<ObjectId>& set = i == 0 ? objects : all;
+      if (side.outcome.grounding.partial || side.outcome.grounding.rounds > 1) {
+        too_big_.push_back(set);
+      }
+      side.report.decided_by_check = side.outcome.decided_by_check;
+      if (!result_.plan) {
+        if (i == 0) {
+          in_set_.assign(task_.num_objects(), 0);
+          for (ObjectId o : objects) in_set_[o] = 1;
+        } else {
+          std::fill(in_set_.begin(), in_set_.end(), 1);
+        }
+      }
+      // A plan already taken (the other side's) is kept: record() ends the call on the first.
+      if (result_.plan) side.outcome.plan_on_full.reset();
+      record(std::move(side.report), side.outcome, side.ended_at);
+    }
+  }
+
+  // One attempt's solve() on `objects`, touching nothing of this object but `report` (the
+  // alongside sides run on two threads). No derived grounding.
+  SolveResult solve_set(const std::vector<ObjectId>& objects, const Deadline& deadline,
+                        StepReport& report) const {
+    if (static_cast<int>(objects.size()) >= task_.num_objects()) {
+      report.objects = task_.num_objects();
+      return solve(task_, task_, search_options(deadline), grounding_for(objects));
+    }
+    LiftedTask subtask = task_.restrict(objects);
+    report.objects = subtask.num_objects();
+    return solve(subtask, task_, search_options(deadline), grounding_for(objects),
+                 options_.exhaustive_check);
+  }
+
   const LiftedTask& task_;
   const MethodOptions& options_;
   Clock::time_point start_;
@@ -434,6 +685,7 @@ class MethodRun {
   int restricted_attempts_ = 0;
   std::unique_ptr<FullGrounding> full_grounding_;
   std::vector<std::vector<ObjectId>> too_big_;  // object sets whose exploration passed auto's cap
+  std::unique_ptr<Beside> beside_;  // the full task beside the whole pipeline, when running
   SearchStatus last_status_ = SearchStatus::kTimeLimit;
   MethodResult result_;
 };
