@@ -296,7 +296,8 @@ constexpr const char* kShortcut =
     "#########\n";
 
 TEST(Methods, FullTaskAlongsideTakesTurnsWithTheLastPrunedStep) {
-  EXPECT_FALSE(MethodOptions{}.full_task_alongside);
+  const MethodOptions defaults;
+  EXPECT_FALSE(defaults.full_task_alongside);
   LiftedTask task = maze(kShortcut);
   const int n = 9;
   const std::string shortcut = cell(task, 1, 4, n);
@@ -363,7 +364,8 @@ TEST(Methods, FullTaskAlongsideTakesTurnsWithTheLastPrunedStep) {
 }
 
 TEST(Methods, FullTaskFromStep1RunsBesideTheWholePipeline) {
-  EXPECT_FALSE(MethodOptions{}.full_task_from_step1);
+  const MethodOptions defaults;
+  EXPECT_FALSE(defaults.full_task_from_step1);
   LiftedTask task = maze(kShortcut);
   const int n = 9;
   const std::string shortcut = cell(task, 1, 4, n);
