@@ -78,6 +78,7 @@ struct GroundingStats {
   int64_t cost_bound = -1;       // -1: no bound was applied
   int64_t instances_seen = 0;    // action instances the exploration found, cut ones included
   bool capped = false;           // the cut was PartialGroundingOptions::max_instances, not the bound
+  bool focused = false;          // the exploration was in the focused order (preferred objects)
   int rounds = 0;                // solve(): groundings tried before this one, plus one
 };
 
@@ -103,10 +104,17 @@ GroundingResult ground(const LiftedTask& task, const Deadline& deadline = Deadli
 // - `max_instances` > 0 (a memory cap): the cost-ordered exploration keeps at most about that many
 //   action instances, the cheapest ones, even below the bound (`stats.capped`; the goal may then
 //   be out of reach of the sub-task, which grounding reports as unsolvable, for the sub-task).
+// - `preferred_objects` (one flag per object of `task`) with `off_focus_penalty` > 0: the
+//   focused order (docs/grounding.md, "The focused order"): an instance's h^add cost grows by
+//   the penalty for each argument that is not a preferred object, so a cut or capped round keeps
+//   what the preferred objects can do first and fills the rest by cost. Still a sub-task; only
+//   the cut exploration is focused (a task grounded whole through `full_below` is not).
 struct PartialGroundingOptions {
   double bound_factor = 1.0;
   int64_t full_below = 0;
   int64_t max_instances = 0;
+  std::vector<uint8_t> preferred_objects = {};
+  int64_t off_focus_penalty = 0;
 };
 GroundingResult ground_partial(const LiftedTask& task, const PartialGroundingOptions& options,
                                const Deadline& deadline = Deadline());

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "flax/ground_task.hpp"
 #include "flax/lifted_task.hpp"
@@ -91,6 +92,18 @@ const char* to_string(GroundingMode mode);  // "auto", "full", "partial"
 // Throws FlaxError(kUsage) naming the accepted values (and why "lifted" is not one of them).
 GroundingMode parse_grounding_mode(const std::string& name);
 
+// When a cut round explores in the focused order (GroundingPolicy::focus_objects; docs/
+// grounding.md, "The focused order"):
+//   off        never: every cut round is cost-ordered (h^add);
+//   after-cap  from the first round that the memory cap cut on: that round is grounded again in
+//              the focused order at the same factor (the cap kept the cheapest instances and
+//              they were not enough), and every later round stays focused;
+//   always     every cut round.
+enum class FocusMode { kOff, kAfterCap, kAlways };
+const char* to_string(FocusMode mode);  // "off", "after-cap", "always"
+// Throws FlaxError(kUsage) naming the accepted values.
+FocusMode parse_focus_mode(const std::string& name);
+
 struct GroundingPolicy {
   GroundingMode mode = GroundingMode::kFull;
   int64_t auto_full_below = 600000;
@@ -113,6 +126,14 @@ struct GroundingPolicy {
   // The engine of a cut round's search (a task past auto_full_below, or any partial round that
   // cut); empty: the caller's SearchOptions::engine, as for a task grounded whole.
   std::string cut_engine = "";
+  // The focused order (issue 19): the objects the caller knows are relevant (by name: the task
+  // may be a restriction; names it lacks are ignored), e.g. a rough plan's and the GNN's best.
+  // In a focused round an action instance costs focus_penalty more per argument that is not one
+  // of them, so the instances a capped round keeps are those of the focus objects first, filled
+  // by cost. Empty, kOff or a penalty of 0: cost order only.
+  std::vector<std::string> focus_objects = {};
+  FocusMode focus = FocusMode::kAfterCap;
+  int64_t focus_penalty = 8;
   static constexpr int64_t kBytesPerInstance = 700;
 };
 

@@ -67,6 +67,8 @@ struct PlanOptions {
   // 1 (the default): the method alone, deterministic; 0: default_threads(), the machine's cores.
   int threads = 1;
   std::string grounding = "auto";  // auto, full or partial (flax/solve.hpp)
+  std::string focus_order = to_string(GroundingPolicy{}.focus);  // off, after-cap or always
+  int64_t focus_penalty = GroundingPolicy{}.focus_penalty;
 };
 
 // What one planning call produced; the only thing the reporting code reads.
@@ -150,6 +152,8 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.probe_nodes = options.probe_nodes;
   method_options.full_probe_fraction = options.full_probe_fraction;
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
+  method_options.grounding.focus = parse_focus_mode(options.focus_order);
+  method_options.grounding.focus_penalty = options.focus_penalty;
   const int threads = options.threads > 0 ? options.threads : default_threads();
   std::vector<PortfolioMember> members = portfolio_members(method_options, threads);
   const auto load_inputs = load_inputs_hook(inputs, *task.domain);
@@ -464,6 +468,7 @@ int run_plan(const PlanOptions& options) {
                                             "' (expected one of: " + engine_list_text() + ")");
     }
     parse_grounding_mode(options.grounding);  // a bad value is refused before any work
+    parse_focus_mode(options.focus_order);
     task = load_task_arg("flax plan", options.domain, options.problem);
     MethodInputs inputs = method_inputs(options, *task);
     if (!options.quiet) print_header(options, inputs);
@@ -581,6 +586,15 @@ std::function<int()> setup(CLI::App& app) {
                  "auto (default), full or partial: auto grounds the whole task unless its "
                  "relaxed exploration finds more than 600,000 action instances, then grounds in "
                  "rounds of growing h^add bounds (docs/grounding.md)");
+  app.add_option("--focus-order", options->focus_order,
+                 "off, after-cap (default) or always: when the last steps' cut rounds (a task too "
+                 "big to ground whole) prefer the action instances of the rough plan's, the "
+                 "goal's and the GNN's best objects over the cheapest ones: after-cap from the "
+                 "first round the memory cap cut (docs/grounding.md, \"The focused order\")");
+  app.add_option("--focus-penalty", options->focus_penalty,
+                 "the focused order's extra h^add cost per argument outside the focus objects "
+                 "(default 8; 0: cost order only)")
+      ->check(CLI::Range(int64_t{0}, int64_t{1} << 40));
   app.add_flag("--explain", options->explain,
                "per step: object count, what was added and why, time, planner status");
   app.footer(

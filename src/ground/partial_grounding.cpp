@@ -14,6 +14,7 @@ GroundingResult ground_partial(const LiftedTask& task, const PartialGroundingOpt
   const auto start = std::chrono::steady_clock::now();
   GroundingResult result;
   grounding::ExploreOutcome outcome;
+  bool focused = false;
   try {
     // A task under the size threshold is explored in explore()'s order, so the default path on
     // small tasks costs exactly what ground() costs; a larger one pays for the capped attempt.
@@ -24,7 +25,12 @@ GroundingResult ground_partial(const LiftedTask& task, const PartialGroundingOpt
     if (whole) {
       grounding::finish_stages(task, std::move(*whole), deadline, result);
     } else {
-      const grounding::ExploreLimits limits{options.bound_factor, 0, options.max_instances};
+      const bool focus = options.off_focus_penalty > 0 &&
+                         static_cast<int>(options.preferred_objects.size()) == task.num_objects();
+      const grounding::ExploreLimits limits{options.bound_factor, 0, options.max_instances,
+                                            focus ? &options.preferred_objects : nullptr,
+                                            focus ? options.off_focus_penalty : 0};
+      focused = focus;
       grounding::Exploration explored =
           grounding::explore_bounded(task, deadline, limits, outcome);
       grounding::finish_stages(task, std::move(explored), deadline, result);
@@ -40,6 +46,7 @@ GroundingResult ground_partial(const LiftedTask& task, const PartialGroundingOpt
   result.stats.cost_bound = outcome.cost_bound;
   result.stats.instances_seen = outcome.instances_seen;
   result.stats.capped = outcome.capped;
+  result.stats.focused = focused && result.stats.partial;
   if (result.status == GroundingStatus::kUnsolvable && result.stats.partial) {
     result.reason = "the partial task: " + result.reason;
   }

@@ -60,6 +60,11 @@ class Explorer {
   // up to any popped cost are a prefix of the discovery order (their atoms a prefix of the ids).
   Exploration run_bounded(const ExploreLimits& limits, ExploreOutcome& outcome) {
     bounded_ = true;
+    if (limits.preferred != nullptr && limits.off_focus_penalty > 0 &&
+        static_cast<int>(limits.preferred->size()) == task_.num_objects()) {
+      preferred_ = limits.preferred;
+      off_focus_penalty_ = limits.off_focus_penalty;
+    }
     prepare();
     std::vector<GroundAtom> goal;
     for (const GoalLiteral& literal : task_.goal) {
@@ -531,6 +536,11 @@ class Explorer {
     int64_t instance_cost = 1;
     if (bounded_) {
       for (int32_t m : matched_) instance_cost += cost_[m];
+      if (preferred_ != nullptr) {
+        for (ObjectId o : binding_) {
+          if (!(*preferred_)[o]) instance_cost += off_focus_penalty_;
+        }
+      }
     }
     for (const Literal& effect : source.add_effects) {
       scratch_.clear();
@@ -579,6 +589,8 @@ class Explorer {
  private:
   // Cost-bounded exploration only: per atom its h^add cost, and the queue of (cost, atom).
   bool bounded_ = false;
+  const std::vector<uint8_t>* preferred_ = nullptr;  // the focused order: per object
+  int64_t off_focus_penalty_ = 0;
   std::vector<int64_t> cost_;
   std::priority_queue<std::pair<int64_t, int32_t>, std::vector<std::pair<int64_t, int32_t>>,
                       std::greater<>>

@@ -89,10 +89,20 @@ std::optional<Exploration> explore_capped(const LiftedTask& task, const Deadline
 // (checked between atoms, so it may pass the cap by one atom's joins) and keeps what it found:
 // the cheapest instances, closed under their atoms, a sub-task whose goal may be out of reach
 // (`ExploreOutcome::capped`). It bounds the memory of the exploration and of everything after it.
+//
+// `preferred` (one flag per object of the task, or empty) with `off_focus_penalty` > 0: the
+// focused order (issue 19). An instance costs `off_focus_penalty` more for each of its arguments
+// whose object is not preferred, so what the exploration reaches first, and what a capped one
+// keeps, is what the preferred objects (a rough plan's, the GNN's best) can do, then the
+// cheapest ways out of them. Costs stay non-negative and an instance still costs at least its
+// dearest precondition, so everything above (the prefix, the sub-task, the bound, now of the
+// penalised goal cost) holds for the penalised costs.
 struct ExploreLimits {
   double bound_factor = 1.0;
   int64_t full_below = 0;
   int64_t max_instances = 0;
+  const std::vector<uint8_t>* preferred = nullptr;
+  int64_t off_focus_penalty = 0;
 };
 
 struct ExploreOutcome {

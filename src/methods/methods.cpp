@@ -223,7 +223,25 @@ class MethodRun {
         policy.known_too_big = true;
       }
     }
+    if (focus_steps_ && policy.focus_objects.empty()) policy.focus_objects = focus_names();
     return policy;
+  }
+
+  // The focus objects of the last steps' cut rounds (GroundingPolicy::focus_objects; issue 19):
+  // what the pipeline already knows is relevant: the goal's objects, the rough plan's, and those
+  // the GNN scores above PLOI's first threshold. Empty before any of them is known.
+  std::vector<std::string> focus_names() const {
+    std::vector<char> focus(task_.num_objects(), 0);
+    for (ObjectId o : task_.goal_objects()) focus[o] = 1;
+    for (ObjectId o : rough_plan_objects_) focus[o] = 1;
+    for (ObjectId o = 0; o < static_cast<ObjectId>(scores_.size()); ++o) {
+      if (scores_[o] > options_.initial_threshold) focus[o] = 1;
+    }
+    std::vector<std::string> names;
+    for (ObjectId o = 0; o < task_.num_objects(); ++o) {
+      if (focus[o]) names.push_back(task_.object_names[o]);
+    }
+    return names;
   }
 
   // The first restriction is grounded on its own (a task solved at once never pays for the full
@@ -365,7 +383,10 @@ class MethodRun {
       for (const PlanStep& step : outcome.plan->steps) {
         for (ObjectId arg : step.args) {
           auto full_id = task_.find_object(relaxed.object_names[arg]);
-          if (full_id) add(*full_id, "rough plan", &added);
+          if (full_id) {
+            add(*full_id, "rough plan", &added);
+            rough_plan_objects_.push_back(*full_id);
+          }
         }
       }
     }
@@ -389,6 +410,7 @@ class MethodRun {
   // The last step: the rest of the budget on `objects`; with fallback, the full task after it.
   void final_attempt(StepKind step, const std::vector<ObjectId>& objects,
                      std::vector<AddedObject> added) {
+    focus_steps_ = true;
     if (!pending_added_.empty()) {
       added.insert(added.end(), pending_added_.begin(), pending_added_.end());
       pending_added_.clear();
@@ -413,10 +435,18 @@ class MethodRun {
     if (attempt(step, objects, deadline, std::move(added), std::nullopt) || done_) return;
     if (!options_.fallback || !pruned || budget_.expired()) return;
     // The pruned step's own time limit (its reserve boundary) hands over to the full task; a
-    // memory limit, or the budget itself, ends the call.
-    if (last_status_ == SearchStatus::kMemoryLimit) return;
+    // memory limit, or the budget itself, ends the call. The memory cap of a cut round is not
+    // the memory running out: the full task's rounds keep other instances (its other objects,
+    // the focused order), so it gets the time left (issue 19: 50x50 runs ended at 11 s).
+    if (last_status_ == SearchStatus::kMemoryLimit && !last_attempt_capped()) return;
     if (is_budget_status(last_status_) && !reserve) return;
     attempt_full(StepKind::kFallback);
+  }
+
+  // The last attempt ended at the memory cap of a cut round (not at the memory itself).
+  bool last_attempt_capped() const {
+    return !result_.steps.empty() && result_.steps.back().grounding.capped &&
+           result_.steps.back().grounding.partial;
   }
 
   const LiftedTask& task_;
@@ -430,6 +460,8 @@ class MethodRun {
   bool probing_ = false;  // the probe's attempt is running (its node limit applies)
   bool rough_plan_failed_ = false;
   std::vector<AddedObject> pending_added_;
+  std::vector<ObjectId> rough_plan_objects_;  // of the full task
+  bool focus_steps_ = false;  // the last steps run: their cut rounds get the focus objects
   int restricted_attempts_ = 0;
   std::unique_ptr<FullGrounding> full_grounding_;
   std::vector<std::vector<ObjectId>> too_big_;  // object sets whose exploration passed auto's cap

@@ -192,6 +192,25 @@ int64_t instance_cap(const GroundingPolicy& policy, const SearchOptions& options
   return std::max<int64_t>(cap, 0);
 }
 
+// Per object of `task`: whether the policy names it as a focus object; empty when the focused
+// order is off or names no object of `task`.
+std::vector<uint8_t> focus_flags(const LiftedTask& task, const GroundingPolicy& policy) {
+  if (policy.focus == FocusMode::kOff || policy.focus_penalty <= 0 ||
+      policy.focus_objects.empty()) {
+    return {};
+  }
+  std::vector<uint8_t> flags(task.num_objects(), 0);
+  bool any = false;
+  for (const std::string& name : policy.focus_objects) {
+    if (auto id = task.find_object(name)) {
+      flags[*id] = 1;
+      any = true;
+    }
+  }
+  if (!any) flags.clear();
+  return flags;
+}
+
 SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
                             const SearchOptions& options, const GroundingPolicy& policy,
                             const ExhaustiveCheck& check) {
@@ -203,10 +222,17 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
   // what let the round cut it): later rounds skip the capped whole-task attempt.
   bool known_too_big = policy.known_too_big;
   const int64_t max_instances = instance_cap(policy, options);
+  // The focused order's flags, per object of `task` (empty: none of the names is in it).
+  std::vector<uint8_t> preferred = focus_flags(task, policy);
+  bool focused = !preferred.empty() && policy.focus == FocusMode::kAlways;
   for (int round = 1;; ++round, factor *= policy.growth) {
     PartialGroundingOptions partial{factor, 0, max_instances};
     if (policy.mode == GroundingMode::kAuto && !known_too_big) {
       partial.full_below = policy.auto_full_below;
+    }
+    if (focused) {
+      partial.preferred_objects = preferred;
+      partial.off_focus_penalty = policy.focus_penalty;
     }
     GroundingResult grounded;
     try {
@@ -227,12 +253,22 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
     // A capped round is the last: a larger factor would keep the same cheapest instances.
     const bool capped = cut && grounded.stats.capped;
     known_too_big = known_too_big || cut;
+    // after-cap: the cap kept the cheapest instances in cost order; ground this round again,
+    // same factor, in the focused order (the preferred objects' instances first), and stay
+    // focused. The cost-ordered round is not searched.
+    if (capped && !focused && !preferred.empty() && policy.focus == FocusMode::kAfterCap &&
+        !options.deadline.expired()) {
+      focused = true;
+      factor /= policy.growth;
+      continue;
+    }
     if (!take_grounding(grounded, result)) {
       if (capped && grounded.status == GroundingStatus::kUnsolvable) {
         result.status = SearchStatus::kMemoryLimit;
         result.detail = fmt::format("the goal lies beyond the memory cap of {} action instances "
-                                    "(the {} cheapest reach no goal)",
-                                    max_instances, grounded.stats.instances_seen);
+                                    "(the {} cheapest{} reach no goal)",
+                                    max_instances, grounded.stats.instances_seen,
+                                    focused ? " in the focused order" : "");
         break;
       }
       if (cut && grounded.status == GroundingStatus::kUnsolvable) continue;
@@ -258,8 +294,8 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
                    searched.status == SearchStatus::kExhausted)) {
       // Not a proof (a sub-task's): the memory cap is what stopped the attempt.
       result.status = SearchStatus::kMemoryLimit;
-      result.detail = fmt::format("no plan within the memory cap of {} action instances",
-                                  max_instances);
+      result.detail = fmt::format("no plan within the memory cap of {} action instances{}",
+                                  max_instances, focused ? " (focused order)" : "");
     }
     if (!cut || capped || final_status || options.deadline.expired()) break;
   }
@@ -298,6 +334,23 @@ const char* to_string(GroundingMode mode) {
     case GroundingMode::kPartial: return "partial";
   }
   return "?";
+}
+
+const char* to_string(FocusMode mode) {
+  switch (mode) {
+    case FocusMode::kOff: return "off";
+    case FocusMode::kAfterCap: return "after-cap";
+    case FocusMode::kAlways: return "always";
+  }
+  return "?";
+}
+
+FocusMode parse_focus_mode(const std::string& name) {
+  for (FocusMode mode : {FocusMode::kOff, FocusMode::kAfterCap, FocusMode::kAlways}) {
+    if (name == to_string(mode)) return mode;
+  }
+  throw FlaxError(ExitCode::kUsage,
+                  "unknown focus order '" + name + "', expected off, after-cap or always");
 }
 
 GroundingMode parse_grounding_mode(const std::string& name) {
