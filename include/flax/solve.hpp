@@ -133,7 +133,7 @@ struct GroundingPolicy {
   // by cost. Empty, kOff or a penalty of 0: cost order only.
   std::vector<std::string> focus_objects = {};
   FocusMode focus = FocusMode::kAfterCap;
-  int64_t focus_penalty = 8;
+  int64_t focus_penalty = 1;
   static constexpr int64_t kBytesPerInstance = 700;
 };
 

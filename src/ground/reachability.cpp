@@ -103,10 +103,15 @@ class Explorer {
           outcome.goal_cost = goal_cost;
           // A goal of cost 0 still gets a bound that grows with the factor, so that rounds of
           // growing factors always end with a complete exploration.
-          const double scaled = static_cast<double>(std::max<int64_t>(goal_cost, 1)) *
-                                std::max(0.0, limits.bound_factor);
-          bound = scaled >= 9e18 ? std::numeric_limits<int64_t>::max()
-                                 : static_cast<int64_t>(std::ceil(scaled));
+          if (preferred_ != nullptr) {
+            bound = focused_bound(goal_ids, limits.bound_factor);
+            outcome.goal_cost = goal_cost & kBaseMask;
+          } else {
+            const double scaled = static_cast<double>(std::max<int64_t>(goal_cost, 1)) *
+                                  std::max(0.0, limits.bound_factor);
+            bound = scaled >= 9e18 ? std::numeric_limits<int64_t>::max()
+                                   : static_cast<int64_t>(std::ceil(scaled));
+          }
           outcome.cost_bound = bound;
         }
       }
@@ -534,13 +539,23 @@ class Explorer {
     result_.pre_begin.push_back(static_cast<uint32_t>(result_.pre.size()));
     const ActionSchema& source = task_.domain->actions[schema.id];
     int64_t instance_cost = 1;
-    if (bounded_) {
+    if (bounded_ && preferred_ == nullptr) {
       for (int32_t m : matched_) instance_cost += cost_[m];
-      if (preferred_ != nullptr) {
-        for (ObjectId o : binding_) {
-          if (!(*preferred_)[o]) instance_cost += off_focus_penalty_;
-        }
+    } else if (bounded_) {
+      // The focused order's key: (level, h^add) with level = the dearest precondition's level
+      // plus the instance's own arguments outside the focus (h^max-like, so that a level counts
+      // the focus objects left along one chain, not summed over every precondition), h^add
+      // summed as usual. Lexicographic, so an instance's key exceeds each precondition's.
+      int64_t level = 0;
+      int64_t base = 1;
+      for (int32_t m : matched_) {
+        level = std::max(level, cost_[m] >> kLevelShift);
+        base += cost_[m] & kBaseMask;
       }
+      for (ObjectId o : binding_) {
+        if (!(*preferred_)[o]) level += off_focus_penalty_;
+      }
+      instance_cost = (level << kLevelShift) | std::min(base, kBaseMask);
     }
     for (const Literal& effect : source.add_effects) {
       scratch_.clear();
@@ -591,6 +606,28 @@ class Explorer {
   bool bounded_ = false;
   const std::vector<uint8_t>* preferred_ = nullptr;  // the focused order: per object
   int64_t off_focus_penalty_ = 0;
+  static constexpr int kLevelShift = 32;
+  static constexpr int64_t kBaseMask = (int64_t{1} << kLevelShift) - 1;
+
+  // The focused order's bound: the goal's level (the dearest goal atom's) plus one per doubling
+  // of the factor past 1, and within that level h^add up to the factor times the goal's (summed
+  // over the goal atoms), so that growing factors still reach every instance.
+  int64_t focused_bound(const std::vector<int32_t>& goal_ids, double factor) const {
+    int64_t level = 0;
+    int64_t base = 0;
+    for (int32_t g : goal_ids) {
+      level = std::max(level, cost_[g] >> kLevelShift);
+      base += cost_[g] & kBaseMask;
+    }
+    const double f = std::max(0.0, factor);
+    const int64_t extra = f >= 2.0 ? static_cast<int64_t>(std::floor(std::log2(f))) : 0;
+    if (level + extra >= (int64_t{1} << 30)) return std::numeric_limits<int64_t>::max();
+    const double scaled = static_cast<double>(std::max<int64_t>(base, 1)) * f;
+    const int64_t within = scaled >= static_cast<double>(kBaseMask)
+                               ? kBaseMask
+                               : static_cast<int64_t>(std::ceil(scaled));
+    return ((level + extra) << kLevelShift) | within;
+  }
   std::vector<int64_t> cost_;
   std::priority_queue<std::pair<int64_t, int32_t>, std::vector<std::pair<int64_t, int32_t>>,
                       std::greater<>>

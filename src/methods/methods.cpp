@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 
 #include <fmt/format.h>
@@ -234,8 +235,10 @@ class MethodRun {
     std::vector<char> focus(task_.num_objects(), 0);
     for (ObjectId o : task_.goal_objects()) focus[o] = 1;
     for (ObjectId o : rough_plan_objects_) focus[o] = 1;
+    for (ObjectId o : rule_objects_) focus[o] = 1;
+    static const double score_floor = std::getenv("FLAX_FOCUS_SCORE") ? std::atof(std::getenv("FLAX_FOCUS_SCORE")) : 2.0;
     for (ObjectId o = 0; o < static_cast<ObjectId>(scores_.size()); ++o) {
-      if (scores_[o] > options_.initial_threshold) focus[o] = 1;
+      if (scores_[o] > score_floor) focus[o] = 1;
     }
     std::vector<std::string> names;
     for (ObjectId o = 0; o < task_.num_objects(); ++o) {
@@ -403,6 +406,7 @@ class MethodRun {
     std::vector<ObjectId> before = set_ids();
     for (const auto& [object, rule] : options_.complementary_rules->additions(task_, before)) {
       add(object, "rule " + rule, &added);
+      rule_objects_.push_back(object);
     }
     final_attempt(StepKind::kComplement, set_ids(), std::move(added));
   }
@@ -461,6 +465,7 @@ class MethodRun {
   bool rough_plan_failed_ = false;
   std::vector<AddedObject> pending_added_;
   std::vector<ObjectId> rough_plan_objects_;  // of the full task
+  std::vector<ObjectId> rule_objects_;        // the complementary rules' additions
   bool focus_steps_ = false;  // the last steps run: their cut rounds get the focus objects
   int restricted_attempts_ = 0;
   std::unique_ptr<FullGrounding> full_grounding_;
