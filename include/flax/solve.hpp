@@ -127,12 +127,14 @@ struct GroundingPolicy {
   // cut); empty: the caller's SearchOptions::engine, as for a task grounded whole.
   std::string cut_engine = "";
   // The focused order (issue 19): the objects the caller knows are relevant (by name: the task
-  // may be a restriction; names it lacks are ignored), e.g. a rough plan's and the GNN's best.
-  // In a focused round an action instance costs focus_penalty more per argument that is not one
-  // of them, so the instances a capped round keeps are those of the focus objects first, filled
-  // by cost. Empty, kOff or a penalty of 0: cost order only.
+  // may be a restriction; names it lacks are ignored), e.g. a rough plan's. In a focused round an
+  // action instance's key is (level, h^add): its level is its dearest precondition's plus
+  // focus_penalty per argument that is not a focus object, and keys compare level first, so the
+  // instances a cut or capped round keeps are what the focus objects can do, then the fewest
+  // steps out of them, each level in h^add order. Empty, kOff or a penalty of 0: cost order.
+  // Only the methods' last steps set focus_objects (docs/grounding.md, "The focused order").
   std::vector<std::string> focus_objects = {};
-  FocusMode focus = FocusMode::kAfterCap;
+  FocusMode focus = FocusMode::kAlways;
   int64_t focus_penalty = 1;
   static constexpr int64_t kBytesPerInstance = 700;
 };

@@ -587,14 +587,15 @@ std::function<int()> setup(CLI::App& app) {
                  "relaxed exploration finds more than 600,000 action instances, then grounds in "
                  "rounds of growing h^add bounds (docs/grounding.md)");
   app.add_option("--focus-order", options->focus_order,
-                 "off, after-cap (default) or always: when the last steps' cut rounds (a task too "
-                 "big to ground whole) prefer the action instances of the rough plan's, the "
-                 "goal's and the GNN's best objects over the cheapest ones: after-cap from the "
-                 "first round the memory cap cut (docs/grounding.md, \"The focused order\")");
+                 "off, after-cap or always (default): whether the last steps' cut rounds (a "
+                 "task too big to ground whole) keep the action instances of the goal's, the "
+                 "rough plan's and the complementary rules' objects first, then the fewest "
+                 "objects beyond them, instead of the cheapest in h^add; after-cap: only from "
+                 "the first round the memory cap cut (docs/grounding.md, \"The focused order\")");
   app.add_option("--focus-penalty", options->focus_penalty,
-                 "the focused order's extra h^add cost per argument outside the focus objects "
-                 "(default 8; 0: cost order only)")
-      ->check(CLI::Range(int64_t{0}, int64_t{1} << 40));
+                 "the focused order's level per argument outside the focus objects (default 1; "
+                 "0: cost order only)")
+      ->check(CLI::Range(int64_t{0}, int64_t{1} << 20));
   app.add_flag("--explain", options->explain,
                "per step: object count, what was added and why, time, planner status");
   app.footer(

@@ -555,6 +555,7 @@ class Explorer {
       for (ObjectId o : binding_) {
         if (!(*preferred_)[o]) level += off_focus_penalty_;
       }
+      level = std::min(level, kMaxLevel);
       instance_cost = (level << kLevelShift) | std::min(base, kBaseMask);
     }
     for (const Literal& effect : source.add_effects) {
@@ -608,6 +609,7 @@ class Explorer {
   int64_t off_focus_penalty_ = 0;
   static constexpr int kLevelShift = 32;
   static constexpr int64_t kBaseMask = (int64_t{1} << kLevelShift) - 1;
+  static constexpr int64_t kMaxLevel = int64_t{1} << 30;  // keys stay below 2^62
 
   // The focused order's bound: the goal's level (the dearest goal atom's) plus one per doubling
   // of the factor past 1, and within that level h^add up to the factor times the goal's (summed
@@ -621,7 +623,7 @@ class Explorer {
     }
     const double f = std::max(0.0, factor);
     const int64_t extra = f >= 2.0 ? static_cast<int64_t>(std::floor(std::log2(f))) : 0;
-    if (level + extra >= (int64_t{1} << 30)) return std::numeric_limits<int64_t>::max();
+    if (level + extra >= kMaxLevel) return std::numeric_limits<int64_t>::max();
     const double scaled = static_cast<double>(std::max<int64_t>(base, 1)) * f;
     const int64_t within = scaled >= static_cast<double>(kBaseMask)
                                ? kBaseMask

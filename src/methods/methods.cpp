@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <memory>
 
 #include <fmt/format.h>
@@ -229,17 +228,15 @@ class MethodRun {
   }
 
   // The focus objects of the last steps' cut rounds (GroundingPolicy::focus_objects; issue 19):
-  // what the pipeline already knows is relevant: the goal's objects, the rough plan's, and those
-  // the GNN scores above PLOI's first threshold. Empty before any of them is known.
+  // what the pipeline already knows is relevant: the goal's objects, the rough plan's and those
+  // the complementary rules added for it. (The GNN's best objects are not among them: at 50x50
+  // the ~600 objects it scores above 0.81 are cells all over the maze, and with them the focused
+  // exploration of 50x50 maze 16 no longer reached its goal within the cap; docs/grounding.md.)
   std::vector<std::string> focus_names() const {
     std::vector<char> focus(task_.num_objects(), 0);
     for (ObjectId o : task_.goal_objects()) focus[o] = 1;
     for (ObjectId o : rough_plan_objects_) focus[o] = 1;
     for (ObjectId o : rule_objects_) focus[o] = 1;
-    static const double score_floor = std::getenv("FLAX_FOCUS_SCORE") ? std::atof(std::getenv("FLAX_FOCUS_SCORE")) : 2.0;
-    for (ObjectId o = 0; o < static_cast<ObjectId>(scores_.size()); ++o) {
-      if (scores_[o] > score_floor) focus[o] = 1;
-    }
     std::vector<std::string> names;
     for (ObjectId o = 0; o < task_.num_objects(); ++o) {
       if (focus[o]) names.push_back(task_.object_names[o]);

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <new>
 
 #include <fmt/format.h>
@@ -244,13 +243,6 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
       return failed;
     }
     ground_seconds += grounded.stats.seconds;
-    if (std::getenv("FLAX_DEBUG_ROUNDS")) {
-      fmt::print(stderr, "DBG round {} factor {} focused {} objs {} status {} partial {} capped {} goal_cost {} bound {} seen {} ops {} secs {:.2f}\n",
-                 round, factor, focused, task.num_objects(), static_cast<int>(grounded.status),
-                 grounded.stats.partial, grounded.stats.capped, grounded.stats.goal_cost,
-                 grounded.stats.cost_bound, grounded.stats.instances_seen,
-                 grounded.task.num_operators(), grounded.stats.seconds);
-    }
     SearchStats searched_so_far = result.search;
     result = SolveResult();
     result.search = searched_so_far;
