@@ -3,7 +3,10 @@
 // it, and the bound grows with the factor until nothing is cut.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "flax/ground_task.hpp"
@@ -80,6 +83,101 @@ TEST(PartialGrounding, InstanceCapKeepsTheCheapestInstances) {
   EXPECT_TRUE(tiny.stats.capped);
   EXPECT_TRUE(tiny.stats.partial);
   EXPECT_LT(tiny.stats.instances_seen, 200);
+}
+
+// The focused order (issue 19): with the objects of a known plan preferred, the exploration
+// reaches the goal after fewer instances than the cost order, so a cap at which the cost order's
+// cheapest instances reach no goal still leaves the focused sub-task its goal; what it keeps is a
+// sub-task of the full task, with more of its instances on the plan's objects.
+TEST(PartialGrounding, FocusedOrderReachesTheGoalWithinACapTheCostOrderCannot) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  const std::string dir = std::string(FLAX_SOURCE_DIR) + "/data/examples/";
+  // The objects the hand-written plan names ("(action a b ...)" lines).
+  std::vector<uint8_t> preferred(task.num_objects(), 0);
+  std::ifstream plan(dir + "mazenamo_10x10.plan");
+  ASSERT_TRUE(plan.good());
+  int named = 0;
+  for (std::string line; std::getline(plan, line);) {
+    if (line.empty() || line[0] != '(') continue;
+    std::istringstream words(line.substr(1, line.find(')') - 1));
+    std::string word;
+    words >> word;  // the action
+    while (words >> word) {
+      const auto id = task.find_object(word);
+      ASSERT_TRUE(id.has_value()) << word;
+      preferred[*id] = 1;
+      ++named;
+    }
+  }
+  ASSERT_GT(named, 10);
+  const auto on_plan_objects = [&](const GroundTask& g) {
+    int64_t count = 0;
+    for (const GroundOperator& op : g.operators) {
+      count += std::all_of(op.args.begin(), op.args.end(),
+                           [&](ObjectId o) { return preferred[o] != 0; });
+    }
+    return count;
+  };
+  const GroundingResult whole = ground(task);
+  ASSERT_EQ(whole.status, GroundingStatus::kOk);
+  const std::set<std::string> full_names = operator_names(whole.task, task);
+  // The smallest cap (of a doubling sequence) under which each order still reaches the goal.
+  const auto reach_cap = [&](bool focused) {
+    for (int64_t cap = 16; cap < 1'000'000; cap *= 2) {
+      PartialGroundingOptions options{.bound_factor = 1e6, .full_below = 0, .max_instances = cap};
+      if (focused) {
+        options.preferred_objects = preferred;
+        options.off_focus_penalty = 1;
+      }
+      const GroundingResult g = ground_partial(task, options);
+      if (g.status == GroundingStatus::kOk) return cap;
+    }
+    return int64_t{-1};
+  };
+  const int64_t cost_cap = reach_cap(false);
+  const int64_t focus_cap = reach_cap(true);
+  ASSERT_GT(cost_cap, 0);
+  ASSERT_GT(focus_cap, 0);
+  EXPECT_LT(focus_cap, cost_cap);
+
+  const PartialGroundingOptions focused{.bound_factor = 1e6, .full_below = 0,
+                                        .max_instances = focus_cap, .preferred_objects = preferred,
+                                        .off_focus_penalty = 1};
+  const GroundingResult kept = ground_partial(task, focused);
+  ASSERT_EQ(kept.status, GroundingStatus::kOk) << kept.reason;
+  EXPECT_TRUE(kept.stats.focused);
+  EXPECT_TRUE(kept.stats.capped);
+  check_contract(kept.task);
+  for (const std::string& name : operator_names(kept.task, task)) {
+    EXPECT_TRUE(full_names.count(name)) << name << " is not an operator of the full task";
+  }
+  const GroundingResult cheapest = ground_partial(
+      task, {.bound_factor = 1e6, .full_below = 0, .max_instances = focus_cap});
+  EXPECT_EQ(cheapest.status, GroundingStatus::kUnsolvable);
+  EXPECT_FALSE(cheapest.stats.focused);
+  EXPECT_GT(on_plan_objects(kept.task), on_plan_objects(cheapest.task));
+
+  // The focused bound (factor 1: the goal's level, its h^add) cuts, and a huge factor keeps
+  // everything: the full task, exactly, and then not reported as focused.
+  const GroundingResult cut = ground_partial(
+      task, {.bound_factor = 1.0, .full_below = 0, .preferred_objects = preferred,
+             .off_focus_penalty = 1});
+  ASSERT_EQ(cut.status, GroundingStatus::kOk) << cut.reason;
+  EXPECT_TRUE(cut.stats.partial);
+  EXPECT_TRUE(cut.stats.focused);
+  EXPECT_LT(cut.task.num_operators(), whole.task.num_operators());
+  const GroundingResult all = ground_partial(
+      task, {.bound_factor = 1e12, .full_below = 0, .preferred_objects = preferred,
+             .off_focus_penalty = 1});
+  ASSERT_EQ(all.status, GroundingStatus::kOk);
+  EXPECT_FALSE(all.stats.partial);
+  EXPECT_FALSE(all.stats.focused);
+  EXPECT_EQ(render(all.task, task), render(whole.task, task));
+  // Flags of the wrong length are ignored (cost order).
+  const GroundingResult wrong = ground_partial(
+      task, {.bound_factor = 1.0, .full_below = 0, .preferred_objects = {1, 0},
+             .off_focus_penalty = 1});
+  EXPECT_FALSE(wrong.stats.focused);
 }
 
 TEST(PartialGrounding, NothingCutMeansExactlyTheFullTask) {
