@@ -3,12 +3,16 @@
 // a bad --grounding value is a usage error.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "flax/errors.hpp"
 #include "flax/mazenamo.hpp"
 #include "flax/methods.hpp"
 #include "flax/pddl.hpp"
+#include "flax/rules.hpp"
 #include "flax/solve.hpp"
 
 namespace flax {
@@ -170,6 +174,135 @@ TEST(PartialSolve, MemoryCapEndsTheRoundsGracefully) {
   EXPECT_LT(solved.grounding.operators, whole.task.num_operators());
 }
 
+// The objects named by the 10x10 example's hand-written plan.
+std::vector<std::string> plan_objects() {
+  std::vector<std::string> names;
+  std::ifstream plan(std::string(FLAX_SOURCE_DIR) + "/data/examples/mazenamo_10x10.plan");
+  for (std::string line; std::getline(plan, line);) {
+    if (line.empty() || line[0] != '(') continue;
+    std::istringstream words(line.substr(1, line.find(')') - 1));
+    std::string word;
+    words >> word;  // the action
+    while (words >> word) names.push_back(word);
+  }
+  return names;
+}
+
+// The focused order in solve()'s rounds (issue 19): under a cap at which the cheapest instances
+// reach no goal, the focused rounds (always, or after-cap: the capped round grounded again in the
+// focused order) keep the plan's objects' instances and solve, the plan valid on the full task;
+// with the order off the attempt ends at the cap. Names the task lacks are ignored.
+TEST(PartialSolve, FocusedRoundsSolveWithinACapTheCostOrderCannot) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  std::vector<std::string> focus = plan_objects();
+  ASSERT_GT(focus.size(), 10u);
+  std::vector<uint8_t> flags(task.num_objects(), 0);
+  for (const std::string& name : focus) flags[*task.find_object(name)] = 1;
+  // The smallest cap (doubling) at which the focused order reaches the goal.
+  int64_t cap = 16;
+  for (; cap < 1'000'000; cap *= 2) {
+    const GroundingResult g = ground_partial(
+        task, {.bound_factor = 1e6, .full_below = 0, .max_instances = cap,
+               .preferred_objects = flags, .off_focus_penalty = 1});
+    if (g.status == GroundingStatus::kOk) break;
+  }
+  focus.push_back("no-such-object");
+  GroundingPolicy base = policy(GroundingMode::kPartial);
+  base.first_factor = 1e6;  // the bound keeps everything: only the cap cuts
+  base.max_instances = cap;
+  base.focus_objects = focus;
+
+  GroundingPolicy off = base;
+  off.focus = FocusMode::kOff;
+  const SolveResult cheapest = solve(task, task, within(60), off);
+  EXPECT_EQ(cheapest.status, SearchStatus::kMemoryLimit);
+  EXPECT_FALSE(cheapest.grounding.focused);
+
+  GroundingPolicy always = base;
+  always.focus = FocusMode::kAlways;
+  const SolveResult focused = solve(task, task, within(60), always);
+  ASSERT_EQ(focused.status, SearchStatus::kSolved) << focused.detail;
+  EXPECT_TRUE(focused.plan_on_full.has_value()) << focused.invalid_reason;
+  EXPECT_TRUE(focused.grounding.focused);
+  EXPECT_TRUE(focused.grounding.capped);
+  EXPECT_EQ(focused.grounding.rounds, 1);
+
+  GroundingPolicy after_cap = base;
+  after_cap.focus = FocusMode::kAfterCap;
+  const SolveResult refocused = solve(task, task, within(60), after_cap);
+  ASSERT_EQ(refocused.status, SearchStatus::kSolved) << refocused.detail;
+  EXPECT_TRUE(refocused.plan_on_full.has_value());
+  EXPECT_TRUE(refocused.grounding.focused);
+  EXPECT_EQ(refocused.grounding.rounds, 2);  // the cost-ordered capped round, then the focused
+  EXPECT_EQ(refocused.plan_on_full->steps.size(), focused.plan_on_full->steps.size());
+
+  // A penalty of 0, or no name of the task, is the cost order.
+  GroundingPolicy no_penalty = always;
+  no_penalty.focus_penalty = 0;
+  EXPECT_EQ(solve(task, task, within(60), no_penalty).status, SearchStatus::kMemoryLimit);
+  GroundingPolicy strangers = always;
+  strangers.focus_objects = {"no-such-object"};
+  EXPECT_EQ(solve(task, task, within(60), strangers).status, SearchStatus::kMemoryLimit);
+  // A task grounded whole is never focused.
+  GroundingPolicy whole = policy(GroundingMode::kAuto);
+  whole.focus_objects = focus;
+  const SolveResult small = solve(task, task, within(60), whole);
+  EXPECT_EQ(small.status, SearchStatus::kSolved);
+  EXPECT_FALSE(small.grounding.partial);
+  EXPECT_FALSE(small.grounding.focused);
+}
+
+// A pruned last step that ends at the memory cap hands the rest of the budget to the full task
+// (issue 19: 50x50 runs ended at 11 s with 48 s unused); without fallback nothing does.
+TEST(PartialSolve, CappedLastStepHandsOverToTheFallback) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  const std::string rules = std::string(FLAX_SOURCE_DIR) + "/data/rules/";
+  const Domain& domain = *mazenamo::builtin_domain();
+  const RelaxationRules relax =
+      RelaxationRules::load(rules + "mazenamo_relaxation_rules_1.json", domain);
+  const ComplementaryRules comp =
+      ComplementaryRules::load(rules + "mazenamo_complementary_rules.json", domain);
+  MethodOptions options;
+  options.method = Method::kFlax;
+  options.time_limit = 30;
+  options.probe_nodes = 0;
+  options.relaxation_rules = &relax;
+  options.complementary_rules = &comp;
+  // Every object scores high but three wall cells of the last row and their walls, which no
+  // complementary rule adds back: PLOI's capped first attempt (a memory limit) ends PLOI with
+  // them left out, so the relax and complement steps before the fallback are pruned.
+  options.scorer = [](const LiftedTask& t) {
+    std::vector<double> scores(t.num_objects(), 0.9);
+    for (const char* cell : {"p96", "p97", "p98", "o97", "o98", "o99"}) {
+      if (auto id = t.find_object(cell)) scores[*id] = 0.0;
+    }
+    return scores;
+  };
+  options.grounding.mode = GroundingMode::kPartial;
+  options.grounding.max_instances = 10;  // every cut round is capped before its goal
+  const MethodResult result = run_method(task, options);
+  ASSERT_GE(result.steps.size(), 2u);
+  std::string steps;
+  for (const StepReport& step : result.steps) {
+    steps += std::string(to_string(step.step)) + " " + std::to_string(step.objects) + " " +
+             to_string(step.status) + "; ";
+  }
+  SCOPED_TRACE(steps);
+  const StepReport& last = result.steps.back();
+  const StepReport& before = result.steps[result.steps.size() - 2];
+  EXPECT_EQ(before.step, StepKind::kComplement);
+  EXPECT_EQ(before.status, SearchStatus::kMemoryLimit);
+  EXPECT_TRUE(before.grounding.capped);
+  EXPECT_EQ(last.step, StepKind::kFallback);
+  EXPECT_EQ(last.objects, task.num_objects());
+  EXPECT_EQ(result.status, SearchStatus::kMemoryLimit);
+
+  options.fallback = false;
+  const MethodResult paper = run_method(task, options);
+  ASSERT_FALSE(paper.steps.empty());
+  for (const StepReport& step : paper.steps) EXPECT_NE(step.step, StepKind::kFallback);
+}
+
 // cut_engine searches the cut rounds only: a task grounded whole never uses it.
 TEST(PartialSolve, CutEngineSearchesOnlyCutRounds) {
   const LiftedTask task = example("mazenamo_10x10.pddl");
@@ -206,6 +339,21 @@ TEST(PartialSolve, MethodsUseThePolicy) {
   ASSERT_EQ(result.steps.size(), 1u);
   EXPECT_GE(result.steps[0].grounding.rounds, 1);
   EXPECT_GT(result.steps[0].grounding.goal_cost, 0);
+}
+
+TEST(PartialSolve, FocusOrderNamesParseAndBadOnesAreUsageErrors) {
+  for (FocusMode mode : {FocusMode::kOff, FocusMode::kAfterCap, FocusMode::kAlways}) {
+    EXPECT_EQ(parse_focus_mode(to_string(mode)), mode);
+  }
+  EXPECT_STREQ(to_string(FocusMode::kAfterCap), "after-cap");
+  for (const char* bad : {"", "on", "Always", "after cap"}) {
+    try {
+      parse_focus_mode(bad);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const FlaxError& e) {
+      EXPECT_EQ(e.code(), ExitCode::kUsage);
+    }
+  }
 }
 
 TEST(PartialSolve, GroundingNamesParseAndBadOnesAreUsageErrors) {
