@@ -529,6 +529,25 @@ class Explorer {
     binding_[p] = -1;
   }
 
+  // The focused order's key of the instance being emitted: (level, h^add) with level = the
+  // dearest precondition's level plus the instance's own arguments outside the focus (h^max-like,
+  // so that a level counts the objects left along one chain, not summed over every
+  // precondition), h^add summed as usual. Lexicographic, so an instance's key exceeds each
+  // precondition's. Out of line: emit() is the exploration's hot path on every task.
+  [[gnu::noinline]] int64_t focused_key() const {
+    int64_t level = 0;
+    int64_t base = 1;
+    for (int32_t m : matched_) {
+      level = std::max(level, cost_[m] >> kLevelShift);
+      base += cost_[m] & kBaseMask;
+    }
+    for (ObjectId o : binding_) {
+      if (!(*preferred_)[o]) level += off_focus_penalty_;
+    }
+    level = std::min(level, kMaxLevel);
+    return (level << kLevelShift) | std::min(base, kBaseMask);
+  }
+
   void emit(const CompiledSchema& schema) {
     if ((++emitted_ & 4095) == 0 && deadline_.expired()) throw TimeUp{};
     if (emitted_ > max_instances_) throw TooManyInstances{};
@@ -542,21 +561,7 @@ class Explorer {
     if (bounded_ && preferred_ == nullptr) {
       for (int32_t m : matched_) instance_cost += cost_[m];
     } else if (bounded_) {
-      // The focused order's key: (level, h^add) with level = the dearest precondition's level
-      // plus the instance's own arguments outside the focus (h^max-like, so that a level counts
-      // the focus objects left along one chain, not summed over every precondition), h^add
-      // summed as usual. Lexicographic, so an instance's key exceeds each precondition's.
-      int64_t level = 0;
-      int64_t base = 1;
-      for (int32_t m : matched_) {
-        level = std::max(level, cost_[m] >> kLevelShift);
-        base += cost_[m] & kBaseMask;
-      }
-      for (ObjectId o : binding_) {
-        if (!(*preferred_)[o]) level += off_focus_penalty_;
-      }
-      level = std::min(level, kMaxLevel);
-      instance_cost = (level << kLevelShift) | std::min(base, kBaseMask);
+      instance_cost = focused_key();
     }
     for (const Literal& effect : source.add_effects) {
       scratch_.clear();
