@@ -105,10 +105,13 @@ GroundingResult ground(const LiftedTask& task, const Deadline& deadline = Deadli
 //   action instances, the cheapest ones, even below the bound (`stats.capped`; the goal may then
 //   be out of reach of the sub-task, which grounding reports as unsolvable, for the sub-task).
 // - `preferred_objects` (one flag per object of `task`) with `off_focus_penalty` > 0: the
-//   focused order (docs/grounding.md, "The focused order"): an instance's h^add cost grows by
-//   the penalty for each argument that is not a preferred object, so a cut or capped round keeps
-//   what the preferred objects can do first and fills the rest by cost. Still a sub-task; only
-//   the cut exploration is focused (a task grounded whole through `full_below` is not).
+//   focused order (docs/grounding.md, "The focused order"): atoms are ranked by (level, h^add),
+//   level first, where an instance's level is its dearest precondition's plus the penalty for
+//   each argument that is not a preferred object; so a cut or capped round keeps what the
+//   preferred objects can do first, then the fewest objects beyond them, each level by h^add.
+//   The bound at factor f: the goal's level plus floor(log2 f), and h^add up to f times the
+//   goal's within it. Still a sub-task; only the cut exploration is focused (a task grounded
+//   whole through `full_below` is not, nor one the bound cut nothing of: `stats.focused`).
 struct PartialGroundingOptions {
   double bound_factor = 1.0;
   int64_t full_below = 0;

@@ -91,12 +91,14 @@ std::optional<Exploration> explore_capped(const LiftedTask& task, const Deadline
 // (`ExploreOutcome::capped`). It bounds the memory of the exploration and of everything after it.
 //
 // `preferred` (one flag per object of the task, or empty) with `off_focus_penalty` > 0: the
-// focused order (issue 19). An instance costs `off_focus_penalty` more for each of its arguments
-// whose object is not preferred, so what the exploration reaches first, and what a capped one
-// keeps, is what the preferred objects (a rough plan's, the GNN's best) can do, then the
-// cheapest ways out of them. Costs stay non-negative and an instance still costs at least its
-// dearest precondition, so everything above (the prefix, the sub-task, the bound, now of the
-// penalised goal cost) holds for the penalised costs.
+// focused order (issue 19). An atom's cost is the key (level, h^add), packed as
+// level << 32 | h^add and compared level first; an instance's level is its dearest
+// precondition's plus `off_focus_penalty` per argument whose object is not preferred, its h^add
+// 1 plus its preconditions' as above. So what the exploration reaches first, and what a capped
+// one keeps, is what the preferred objects (e.g. a rough plan's) can do, then the fewest objects
+// beyond them. An instance's key still exceeds each precondition's, so everything above (the
+// prefix, the sub-task, final costs when popped) holds for the keys; the bound at factor f is
+// the goal's level plus floor(log2 f), and within it h^add up to f times the goal's.
 struct ExploreLimits {
   double bound_factor = 1.0;
   int64_t full_below = 0;

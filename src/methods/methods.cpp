@@ -230,8 +230,9 @@ class MethodRun {
   // The focus objects of the last steps' cut rounds (GroundingPolicy::focus_objects; issue 19):
   // what the pipeline already knows is relevant: the goal's objects, the rough plan's and those
   // the complementary rules added for it. (The GNN's best objects are not among them: at 50x50
-  // the ~600 objects it scores above 0.81 are cells all over the maze, and with them the focused
-  // exploration of 50x50 maze 16 no longer reached its goal within the cap; docs/grounding.md.)
+  // the ~600 objects it scores above 0.81 are cells all over the maze, and with them a first,
+  // additive version of the focused order no longer reached maze 16's goal within the cap;
+  // docs/grounding.md.)
   std::vector<std::string> focus_names() const {
     std::vector<char> focus(task_.num_objects(), 0);
     for (ObjectId o : task_.goal_objects()) focus[o] = 1;
