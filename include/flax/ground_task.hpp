@@ -78,6 +78,7 @@ struct GroundingStats {
   int64_t cost_bound = -1;       // -1: no bound was applied
   int64_t instances_seen = 0;    // action instances the exploration found, cut ones included
   bool capped = false;           // the cut was PartialGroundingOptions::max_instances, not the bound
+  bool focused = false;          // the exploration was in the focused order (preferred objects)
   int rounds = 0;                // solve(): groundings tried before this one, plus one
 };
 
@@ -103,10 +104,20 @@ GroundingResult ground(const LiftedTask& task, const Deadline& deadline = Deadli
 // - `max_instances` > 0 (a memory cap): the cost-ordered exploration keeps at most about that many
 //   action instances, the cheapest ones, even below the bound (`stats.capped`; the goal may then
 //   be out of reach of the sub-task, which grounding reports as unsolvable, for the sub-task).
+// - `preferred_objects` (one flag per object of `task`) with `off_focus_penalty` > 0: the
+//   focused order (docs/grounding.md, "The focused order"): atoms are ranked by (level, h^add),
+//   level first, where an instance's level is its dearest precondition's plus the penalty for
+//   each argument that is not a preferred object; so a cut or capped round keeps what the
+//   preferred objects can do first, then the fewest objects beyond them, each level by h^add.
+//   The bound at factor f: the goal's level plus floor(log2 f), and h^add up to f times the
+//   goal's within it. Still a sub-task; only the cut exploration is focused (a task grounded
+//   whole through `full_below` is not, nor one the bound cut nothing of: `stats.focused`).
 struct PartialGroundingOptions {
   double bound_factor = 1.0;
   int64_t full_below = 0;
   int64_t max_instances = 0;
+  std::vector<uint8_t> preferred_objects = {};
+  int64_t off_focus_penalty = 0;
 };
 GroundingResult ground_partial(const LiftedTask& task, const PartialGroundingOptions& options,
                                const Deadline& deadline = Deadline());

@@ -70,6 +70,8 @@ struct PlanOptions {
   // 1 (the default): the method alone, deterministic; 0: default_threads(), the machine's cores.
   int threads = 1;
   std::string grounding = "auto";  // auto, full or partial (flax/solve.hpp)
+  std::string focus_order = to_string(GroundingPolicy{}.focus);  // off, after-cap or always
+  int64_t focus_penalty = GroundingPolicy{}.focus_penalty;
 };
 
 // What one planning call produced; the only thing the reporting code reads.
@@ -207,6 +209,8 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.full_task_alongside = full_task_alongside(options, inputs);
   method_options.full_task_from_step1 = full_task_from_step1(options, inputs);
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
+  method_options.grounding.focus = parse_focus_mode(options.focus_order);
+  method_options.grounding.focus_penalty = options.focus_penalty;
   const int threads = options.threads > 0 ? options.threads : default_threads();
   std::vector<PortfolioMember> members = portfolio_members(method_options, threads);
   const auto load_inputs = load_inputs_hook(inputs, *task.domain);
@@ -537,6 +541,7 @@ int run_plan(const PlanOptions& options) {
                                             "' (expected one of: " + engine_list_text() + ")");
     }
     parse_grounding_mode(options.grounding);  // a bad value is refused before any work
+    parse_focus_mode(options.focus_order);
     task = load_task_arg("flax plan", options.domain, options.problem);
     MethodInputs inputs = method_inputs(options, *task);
     if (!options.quiet) print_header(options, inputs);
@@ -662,6 +667,16 @@ std::function<int()> setup(CLI::App& app) {
                  "auto (default), full or partial: auto grounds the whole task unless its "
                  "relaxed exploration finds more than 600,000 action instances, then grounds in "
                  "rounds of growing h^add bounds (docs/grounding.md)");
+  app.add_option("--focus-order", options->focus_order,
+                 "off, after-cap or always (default): whether the last steps' cut rounds (a "
+                 "task too big to ground whole) keep the action instances of the goal's, the "
+                 "rough plan's and the complementary rules' objects first, then the fewest "
+                 "objects beyond them, instead of the cheapest in h^add; after-cap: only from "
+                 "the first round the memory cap cut (docs/grounding.md, \"The focused order\")");
+  app.add_option("--focus-penalty", options->focus_penalty,
+                 "the focused order's level per argument outside the focus objects (default 1; "
+                 "0: cost order only)")
+      ->check(CLI::Range(int64_t{0}, int64_t{1} << 20));
   app.add_flag("--explain", options->explain,
                "per step: object count, what was added and why, time, planner status");
   app.footer(

@@ -60,6 +60,11 @@ class Explorer {
   // up to any popped cost are a prefix of the discovery order (their atoms a prefix of the ids).
   Exploration run_bounded(const ExploreLimits& limits, ExploreOutcome& outcome) {
     bounded_ = true;
+    if (limits.preferred != nullptr && limits.off_focus_penalty > 0 &&
+        static_cast<int>(limits.preferred->size()) == task_.num_objects()) {
+      preferred_ = limits.preferred;
+      off_focus_penalty_ = limits.off_focus_penalty;
+    }
     prepare();
     std::vector<GroundAtom> goal;
     for (const GoalLiteral& literal : task_.goal) {
@@ -98,10 +103,15 @@ class Explorer {
           outcome.goal_cost = goal_cost;
           // A goal of cost 0 still gets a bound that grows with the factor, so that rounds of
           // growing factors always end with a complete exploration.
-          const double scaled = static_cast<double>(std::max<int64_t>(goal_cost, 1)) *
-                                std::max(0.0, limits.bound_factor);
-          bound = scaled >= 9e18 ? std::numeric_limits<int64_t>::max()
-                                 : static_cast<int64_t>(std::ceil(scaled));
+          if (preferred_ != nullptr) {
+            bound = focused_bound(goal_ids, limits.bound_factor);
+            outcome.goal_cost = goal_cost & kBaseMask;
+          } else {
+            const double scaled = static_cast<double>(std::max<int64_t>(goal_cost, 1)) *
+                                  std::max(0.0, limits.bound_factor);
+            bound = scaled >= 9e18 ? std::numeric_limits<int64_t>::max()
+                                   : static_cast<int64_t>(std::ceil(scaled));
+          }
           outcome.cost_bound = bound;
         }
       }
@@ -519,6 +529,25 @@ class Explorer {
     binding_[p] = -1;
   }
 
+  // The focused order's key of the instance being emitted: (level, h^add) with level = the
+  // dearest precondition's level plus the instance's own arguments outside the focus (h^max-like,
+  // so that a level counts the objects left along one chain, not summed over every
+  // precondition), h^add summed as usual. Lexicographic, so an instance's key exceeds each
+  // precondition's. Out of line: emit() is the exploration's hot path on every task.
+  [[gnu::noinline]] int64_t focused_key() const {
+    int64_t level = 0;
+    int64_t base = 1;
+    for (int32_t m : matched_) {
+      level = std::max(level, cost_[m] >> kLevelShift);
+      base += cost_[m] & kBaseMask;
+    }
+    for (ObjectId o : binding_) {
+      if (!(*preferred_)[o]) level += off_focus_penalty_;
+    }
+    level = std::min(level, kMaxLevel);
+    return (level << kLevelShift) | std::min(base, kBaseMask);
+  }
+
   void emit(const CompiledSchema& schema) {
     if ((++emitted_ & 4095) == 0 && deadline_.expired()) throw TimeUp{};
     if (emitted_ > max_instances_) throw TooManyInstances{};
@@ -529,8 +558,10 @@ class Explorer {
     result_.pre_begin.push_back(static_cast<uint32_t>(result_.pre.size()));
     const ActionSchema& source = task_.domain->actions[schema.id];
     int64_t instance_cost = 1;
-    if (bounded_) {
+    if (bounded_ && preferred_ == nullptr) {
       for (int32_t m : matched_) instance_cost += cost_[m];
+    } else if (bounded_) {
+      instance_cost = focused_key();
     }
     for (const Literal& effect : source.add_effects) {
       scratch_.clear();
@@ -579,6 +610,31 @@ class Explorer {
  private:
   // Cost-bounded exploration only: per atom its h^add cost, and the queue of (cost, atom).
   bool bounded_ = false;
+  const std::vector<uint8_t>* preferred_ = nullptr;  // the focused order: per object
+  int64_t off_focus_penalty_ = 0;
+  static constexpr int kLevelShift = 32;
+  static constexpr int64_t kBaseMask = (int64_t{1} << kLevelShift) - 1;
+  static constexpr int64_t kMaxLevel = int64_t{1} << 30;  // keys stay below 2^62
+
+  // The focused order's bound: the goal's level (the dearest goal atom's) plus one per doubling
+  // of the factor past 1, and within that level h^add up to the factor times the goal's (summed
+  // over the goal atoms), so that growing factors still reach every instance.
+  int64_t focused_bound(const std::vector<int32_t>& goal_ids, double factor) const {
+    int64_t level = 0;
+    int64_t base = 0;
+    for (int32_t g : goal_ids) {
+      level = std::max(level, cost_[g] >> kLevelShift);
+      base += cost_[g] & kBaseMask;
+    }
+    const double f = std::max(0.0, factor);
+    const int64_t extra = f >= 2.0 ? static_cast<int64_t>(std::floor(std::log2(f))) : 0;
+    if (level + extra >= kMaxLevel) return std::numeric_limits<int64_t>::max();
+    const double scaled = static_cast<double>(std::max<int64_t>(base, 1)) * f;
+    const int64_t within = scaled >= static_cast<double>(kBaseMask)
+                               ? kBaseMask
+                               : static_cast<int64_t>(std::ceil(scaled));
+    return ((level + extra) << kLevelShift) | within;
+  }
   std::vector<int64_t> cost_;
   std::priority_queue<std::pair<int64_t, int32_t>, std::vector<std::pair<int64_t, int32_t>>,
                       std::greater<>>

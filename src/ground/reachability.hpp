@@ -89,10 +89,22 @@ std::optional<Exploration> explore_capped(const LiftedTask& task, const Deadline
 // (checked between atoms, so it may pass the cap by one atom's joins) and keeps what it found:
 // the cheapest instances, closed under their atoms, a sub-task whose goal may be out of reach
 // (`ExploreOutcome::capped`). It bounds the memory of the exploration and of everything after it.
+//
+// `preferred` (one flag per object of the task, or empty) with `off_focus_penalty` > 0: the
+// focused order (issue 19). An atom's cost is the key (level, h^add), packed as
+// level << 32 | h^add and compared level first; an instance's level is its dearest
+// precondition's plus `off_focus_penalty` per argument whose object is not preferred, its h^add
+// 1 plus its preconditions' as above. So what the exploration reaches first, and what a capped
+// one keeps, is what the preferred objects (e.g. a rough plan's) can do, then the fewest objects
+// beyond them. An instance's key still exceeds each precondition's, so everything above (the
+// prefix, the sub-task, final costs when popped) holds for the keys; the bound at factor f is
+// the goal's level plus floor(log2 f), and within it h^add up to f times the goal's.
 struct ExploreLimits {
   double bound_factor = 1.0;
   int64_t full_below = 0;
   int64_t max_instances = 0;
+  const std::vector<uint8_t>* preferred = nullptr;
+  int64_t off_focus_penalty = 0;
 };
 
 struct ExploreOutcome {

@@ -378,7 +378,26 @@ class MethodRun {
         policy.known_too_big = true;
       }
     }
+    if (focus_steps_ && policy.focus_objects.empty()) policy.focus_objects = focus_names();
     return policy;
+  }
+
+  // The focus objects of the last steps' cut rounds (GroundingPolicy::focus_objects; issue 19):
+  // what the pipeline already knows is relevant: the goal's objects, the rough plan's and those
+  // the complementary rules added for it. (The GNN's best objects are not among them: at 50x50
+  // the ~600 objects it scores above 0.81 are cells all over the maze, and with them a first,
+  // additive version of the focused order no longer reached maze 16's goal within the cap;
+  // docs/grounding.md.)
+  std::vector<std::string> focus_names() const {
+    std::vector<char> focus(task_.num_objects(), 0);
+    for (ObjectId o : task_.goal_objects()) focus[o] = 1;
+    for (ObjectId o : rough_plan_objects_) focus[o] = 1;
+    for (ObjectId o : rule_objects_) focus[o] = 1;
+    std::vector<std::string> names;
+    for (ObjectId o = 0; o < task_.num_objects(); ++o) {
+      if (focus[o]) names.push_back(task_.object_names[o]);
+    }
+    return names;
   }
 
   // The first restriction is grounded on its own (a task solved at once never pays for the full
@@ -522,7 +541,10 @@ class MethodRun {
       for (const PlanStep& step : outcome.plan->steps) {
         for (ObjectId arg : step.args) {
           auto full_id = task_.find_object(relaxed.object_names[arg]);
-          if (full_id) add(*full_id, "rough plan", &added);
+          if (full_id) {
+            add(*full_id, "rough plan", &added);
+            rough_plan_objects_.push_back(*full_id);
+          }
         }
       }
     }
@@ -539,6 +561,7 @@ class MethodRun {
     std::vector<ObjectId> before = set_ids();
     for (const auto& [object, rule] : options_.complementary_rules->additions(task_, before)) {
       add(object, "rule " + rule, &added);
+      rule_objects_.push_back(object);
     }
     final_attempt(StepKind::kComplement, set_ids(), std::move(added));
   }
@@ -546,6 +569,7 @@ class MethodRun {
   // The last step: the rest of the budget on `objects`; with fallback, the full task after it.
   void final_attempt(StepKind step, const std::vector<ObjectId>& objects,
                      std::vector<AddedObject> added) {
+    focus_steps_ = true;
     if (!pending_added_.empty()) {
       added.insert(added.end(), pending_added_.begin(), pending_added_.end());
       pending_added_.clear();
@@ -580,8 +604,10 @@ class MethodRun {
     if (attempt(step, objects, deadline, std::move(added), std::nullopt) || done_) return;
     if (!options_.fallback || !pruned || budget_.expired()) return;
     // The pruned step's own time limit (its reserve boundary) hands over to the full task; a
-    // memory limit, or the budget itself, ends the call.
-    if (last_status_ == SearchStatus::kMemoryLimit) return;
+    // memory limit, or the budget itself, ends the call. The memory cap of a cut round is not
+    // the memory running out: the full task's rounds keep other instances (its other objects,
+    // the focused order), so it gets the time left (issue 19: 50x50 runs ended at 11 s).
+    if (last_status_ == SearchStatus::kMemoryLimit && !last_attempt_capped()) return;
     if (is_budget_status(last_status_) && !reserve) return;
     attempt_full(StepKind::kFallback);
   }
@@ -671,6 +697,12 @@ class MethodRun {
                  options_.exhaustive_check);
   }
 
+  // The last attempt ended at the memory cap of a cut round (not at the memory itself).
+  bool last_attempt_capped() const {
+    return !result_.steps.empty() && result_.steps.back().grounding.capped &&
+           result_.steps.back().grounding.partial;
+  }
+
   const LiftedTask& task_;
   const MethodOptions& options_;
   Clock::time_point start_;
@@ -682,6 +714,9 @@ class MethodRun {
   bool probing_ = false;  // the probe's attempt is running (its node limit applies)
   bool rough_plan_failed_ = false;
   std::vector<AddedObject> pending_added_;
+  std::vector<ObjectId> rough_plan_objects_;  // of the full task
+  std::vector<ObjectId> rule_objects_;        // the complementary rules' additions
+  bool focus_steps_ = false;  // the last steps run: their cut rounds get the focus objects
   int restricted_attempts_ = 0;
   std::unique_ptr<FullGrounding> full_grounding_;
   std::vector<std::vector<ObjectId>> too_big_;  // object sets whose exploration passed auto's cap
