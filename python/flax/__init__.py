@@ -323,7 +323,7 @@ def plan(domain: Union[Source, Task], problem: Optional[Source] = None,
          engine: Optional[str] = None, memory_limit=None, model: Optional[Source] = None, *,
          node_limit: Optional[int] = None, relax_rules: Optional[Source] = None,
          comp_rules: Optional[Source] = None, fallback: bool = True,
-         probe_nodes: Optional[int] = None) -> PlanResult:
+         probe_nodes: Optional[int] = None, full_task: Optional[str] = None) -> PlanResult:
     """Plans on a task, as `flax plan DOMAIN PROBLEM` does, and returns a PlanResult.
 
     method       "flax", "ploi", "ploi+comp", "ploi+relax" or "pure" (docs/methods.md); None:
@@ -343,8 +343,10 @@ def plan(domain: Union[Source, Task], problem: Optional[Source] = None,
     probe_nodes  flax: first try the full task for at most this many expansions on tasks of at
                  most 300 objects (None: the default, 3000; 0: no probe, the paper's Flax)
 
-    The domain's own method defaults apply as in `flax plan` (SokomindPlus: flax runs the full
-    task alongside its last pruned step, docs/methods.md "The full task alongside").
+    full_task    with fallback, when the full task runs (`flax plan --full-task`): "after" the
+                 last pruned step, "alongside" it, or "throughout" the pipeline from step 1,
+                 taking turns on one core (docs/methods.md, "The full task alongside"); None:
+                 the domain's default (SokomindPlus: "throughout" for flax; elsewhere "after")
 
     The GIL is released while planning. Raises UsageError for a bad argument or a method whose
     model or rules the domain does not ship, ParseError/UnsupportedError/BadInputError for bad
@@ -359,6 +361,8 @@ def plan(domain: Union[Source, Task], problem: Optional[Source] = None,
     if probe_nodes is not None and (isinstance(probe_nodes, bool)
                                     or not isinstance(probe_nodes, int) or probe_nodes < 0):
         raise _usage(f"probe_nodes {_shown(probe_nodes)}: expected a non-negative integer")
+    if full_task is not None and full_task not in ("after", "alongside", "throughout"):
+        raise _usage(f"full_task {_shown(full_task)}: expected 'after', 'alongside' or 'throughout'")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise _usage(f"seed {_shown(seed)}: expected a non-negative integer")
     if method is not None and method not in _flax.methods():
@@ -369,7 +373,8 @@ def plan(domain: Union[Source, Task], problem: Optional[Source] = None,
                      node_limit or 0, seed, _path_or_empty(model, "model"),
                      _path_or_empty(relax_rules, "relax_rules"),
                      _path_or_empty(comp_rules, "comp_rules"), bool(fallback),
-                     _flax.default_probe_nodes() if probe_nodes is None else probe_nodes)
+                     _flax.default_probe_nodes() if probe_nodes is None else probe_nodes,
+                     full_task or "")
     raw_plan = raw["plan"]
     result_plan = None
     if raw_plan is not None:

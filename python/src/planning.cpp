@@ -81,6 +81,7 @@ struct PlanArgs {
   std::string model, relax_rules, comp_rules;
   bool fallback = true;
   int64_t probe_nodes = kDefaultProbeNodes;
+  std::string full_task;  // "after", "alongside", "throughout"; empty: the domain's default
 };
 
 // What the method needs besides the task, resolved as `flax plan` resolves it: explicit files
@@ -129,8 +130,11 @@ PlanRun run_plan(const LiftedTask& task, const PlanArgs& args) {
   options.probe_nodes = args.probe_nodes;
   // The domain's own defaults, as `flax plan` applies them (SokomindPlus: the full task alongside
   // flax's last pruned step).
-  options.full_task_alongside = run.inputs.full_task_alongside;
-  options.full_task_from_step1 = run.inputs.full_task_from_step1;
+  // An explicit full_task wins, as `flax plan --full-task` does.
+  options.full_task_alongside =
+      args.full_task.empty() ? run.inputs.full_task_alongside : args.full_task != "after";
+  options.full_task_from_step1 =
+      args.full_task.empty() ? run.inputs.full_task_from_step1 : args.full_task == "throughout";
   options.model = run.inputs.model ? &*run.inputs.model : nullptr;
   options.relaxation_rules = run.inputs.relaxation ? &*run.inputs.relaxation : nullptr;
   options.complementary_rules = run.inputs.complementary ? &*run.inputs.complementary : nullptr;
@@ -506,7 +510,7 @@ void bind_planning(py::module_& m) {
       [](const TaskHandle& task, const std::string& method, const std::string& engine,
          std::optional<double> time_limit, int64_t memory_limit_mb, int64_t node_limit, int seed,
          const std::string& model, const std::string& relax_rules, const std::string& comp_rules,
-         bool fallback, int64_t probe_nodes) {
+         bool fallback, int64_t probe_nodes, const std::string& full_task) {
         PlanArgs args;
         args.method = method;
         args.engine = engine;
@@ -519,11 +523,19 @@ void bind_planning(py::module_& m) {
         args.comp_rules = comp_rules;
         args.fallback = fallback;
         args.probe_nodes = probe_nodes;
+        if (!full_task.empty() && full_task != "after" && full_task != "alongside" &&
+            full_task != "throughout") {
+          throw FlaxError(ExitCode::kUsage,
+                          "flax.plan: full_task '" + full_task +
+                              "': expected 'after', 'alongside' or 'throughout'");
+        }
+        args.full_task = full_task;
         return plan_binding(task, args);
       },
       py::arg("task"), py::arg("method"), py::arg("engine"), py::arg("time_limit"),
       py::arg("memory_limit_mb"), py::arg("node_limit"), py::arg("seed"), py::arg("model"),
       py::arg("relax_rules"), py::arg("comp_rules"), py::arg("fallback"), py::arg("probe_nodes"),
+      py::arg("full_task"),
       "Runs a method on a task with the GIL released; returns a dict (see flax.plan).");
   m.def("validate", &validate_binding, py::arg("task"), py::arg("plan_text"), py::arg("plan_label"),
         "Validates an IPC plan; a None text reads the file it names.");

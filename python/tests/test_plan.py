@@ -57,6 +57,25 @@ class PlanExample(unittest.TestCase):
             with self.assertRaises(flax.UsageError):
                 flax.plan(str(DOMAIN), str(PROBLEM_10), probe_nodes=bad)
 
+    def test_full_task_picks_when_the_full_task_runs(self):
+        # MazeNamo's default is "after": the same steps and plan as asking for it.
+        after = flax.plan(DOMAIN, PROBLEM_10, time_limit=30, probe_nodes=0, full_task="after")
+        self.assertEqual([(s.step, s.objects) for s in after.steps],
+                         [(s.step, s.objects) for s in self.result.steps])
+        self.assertEqual(after.plan.text, self.result.plan.text)
+        # Beside the whole pipeline: a plan valid on the full task, the same on a second call.
+        beside = [flax.plan(DOMAIN, PROBLEM_10, time_limit=30, probe_nodes=0,
+                            full_task="throughout") for _ in range(2)]
+        for r in beside:
+            self.assertIs(r.status, flax.Status.SOLVED)
+            self.assertTrue(flax.validate(DOMAIN, PROBLEM_10, r).valid)
+        self.assertEqual(beside[0].plan.text, beside[1].plan.text)
+        self.assertEqual([(s.step, s.objects) for s in beside[0].steps],
+                         [(s.step, s.objects) for s in beside[1].steps])
+        for bad in ("sideways", "", 1):
+            with self.assertRaises(flax.UsageError):
+                flax.plan(DOMAIN, PROBLEM_10, full_task=bad)
+
     def test_per_step_statistics(self):
         r = self.result
         self.assertEqual(r.objects_total, len(flax.parse(DOMAIN, PROBLEM_10).objects))
