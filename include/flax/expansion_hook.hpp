@@ -24,7 +24,4 @@ class ScopedExpansionHook {
   const std::function<void()>* outer_;
 };
 
-// Calls the current thread's hook, if any (the engines' limit check does).
-void run_expansion_hook();
-
 }  // namespace flax

@@ -62,7 +62,10 @@ struct SearchStats {
 // guard reports them when it must end a search that overran its deadline (docs/hardening.md).
 // A* publishes them only while `enabled` is set (by flax plan, with one search at a time; a
 // portfolio runs several searches at once and leaves it off): at its start, after the initial
-// evaluation and every 256 expansions.
+// evaluation, every 256 expansions and when it returns. It never clears them: the caller that
+// records the finished search's figures does (flax plan's step log, when it logs the step), so that
+// a reader finds each search's figures in one place or the other. A step that runs several A*
+// searches in turn (partial grounding's rounds) shows only the latest round's here.
 struct LiveSearchCounters {
   std::atomic<bool> enabled{false};
   std::atomic<int64_t> expansions{0};

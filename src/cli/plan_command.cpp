@@ -142,15 +142,39 @@ std::function<void(MethodOptions&)> load_inputs_hook(MethodInputs& inputs, const
 // The steps a single-method call has finished so far (MethodOptions::on_step), for the budget
 // guard's report: the method's thread appends, the guard's thread copies. A portfolio's members
 // log nothing (their steps interleave; the guard then reports none, as before).
+//
+// The running A* search's counters (LiveSearchCounters) belong to the step that is not logged
+// yet: A* leaves them standing when it returns, and `add` clears them under the same lock as it
+// appends the step, so the guard's `snapshot` sees each search's figures exactly once (in the
+// counters while its step is still running, in the step once it is logged), whenever it fires.
 class StepLog {
  public:
+  struct Snapshot {
+    std::vector<StepReport> steps;
+    SearchStats running;  // the counters of the search still running (zero where none)
+  };
+
   void add(const StepReport& step) {
     std::lock_guard<std::mutex> lock(mutex_);
     steps_.push_back(step);
+    LiveSearchCounters& live = live_search_counters();
+    live.expansions.store(0);
+    live.evaluations.store(0);
+    live.generated.store(0);
+    live.initial_h.store(-1);
   }
-  std::vector<StepReport> copy() const {
+
+  Snapshot snapshot() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    return steps_;
+    Snapshot snap{steps_, {}};
+    const LiveSearchCounters& live = live_search_counters();
+    if (live.enabled.load()) {
+      snap.running.expansions = live.expansions.load();
+      snap.running.evaluations = live.evaluations.load();
+      snap.running.generated = live.generated.load();
+      snap.running.initial_h = live.initial_h.load();
+    }
+    return snap;
   }
 
  private:
@@ -500,21 +524,18 @@ void report_stopped_at_budget(const PlanOptions& options, const std::string& met
   late.model = model;
   late.status = RunStatus::kTimeLimit;
   late.exit_code = ExitCode::kOutOfTime;
-  add_steps(late, log.copy(), SearchStatus::kTimeLimit);
+  StepLog::Snapshot snap = log.snapshot();
+  add_steps(late, std::move(snap.steps), SearchStatus::kTimeLimit);
   late.detail = late.steps.empty()
                     ? "stopped at the budget while the method was still running"
                     : fmt::format("stopped at the budget while the method was still running, "
                                   "after {} finished step{}",
                                   late.steps.size(), late.steps.size() == 1 ? "" : "s");
-  // The running A* search's counters (one search at a time only; LiveSearchCounters), on top of
-  // the finished steps'.
-  const LiveSearchCounters& live = live_search_counters();
-  if (live.enabled.load()) {
-    late.search.expansions += live.expansions.load();
-    late.search.evaluations += live.evaluations.load();
-    late.search.generated += live.generated.load();
-    if (live.initial_h.load() >= 0) late.search.initial_h = live.initial_h.load();
-  }
+  // The running A* search's counters (one search at a time only), on top of the finished steps'.
+  late.search.expansions += snap.running.expansions;
+  late.search.evaluations += snap.running.evaluations;
+  late.search.generated += snap.running.generated;
+  if (snap.running.initial_h >= 0) late.search.initial_h = snap.running.initial_h;
   print_result(options, late, task.num_objects(), seconds);
   if (options.stats_json.empty()) return;
   try {

@@ -25,12 +25,14 @@ SearchResult astar_search_unguarded(const GroundTask& task, Heuristic& heuristic
   };
   if (publish) publish_counters();
   auto finish = [&](SearchResult r) {
-    // The result carries the figures from here on; the counters are for a search still running.
+    // The live counters end at the result's figures and stay there: `flax plan` clears them when
+    // it records this step, so that its budget guard finds them either there or in the recorded
+    // step, whenever it fires (plan_command.cpp, StepLog).
     if (publish) {
-      live.expansions.store(0, std::memory_order_relaxed);
-      live.evaluations.store(0, std::memory_order_relaxed);
-      live.generated.store(0, std::memory_order_relaxed);
-      live.initial_h.store(-1, std::memory_order_relaxed);
+      live.expansions.store(r.stats.expansions, std::memory_order_relaxed);
+      live.evaluations.store(r.stats.evaluations, std::memory_order_relaxed);
+      live.generated.store(r.stats.generated, std::memory_order_relaxed);
+      live.initial_h.store(r.stats.initial_h, std::memory_order_relaxed);
     }
     r.stats.registered_states = space.num_states();
     r.stats.state_bytes = space.state_bytes();

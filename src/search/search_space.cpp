@@ -86,10 +86,6 @@ ScopedExpansionHook::ScopedExpansionHook(std::function<void()> hook)
 
 ScopedExpansionHook::~ScopedExpansionHook() { search::expansion_hook = outer_; }
 
-void run_expansion_hook() {
-  if (search::expansion_hook) (*search::expansion_hook)();
-}
-
 }  // namespace flax
 
 namespace flax::search {

@@ -50,13 +50,6 @@ TEST_F(Limits, ATaskThatCannotBeSolvedInTimeEndsAtItsBudget) {
 // with the running search's counters). Before the eighth session the file had zeros whenever
 // the guard fired, which a loaded machine made common.
 TEST_F(Limits, ATimeLimitedSearchWritesItsExpansions) {
-#if defined(FLAX_SANITIZED)
-  // Under the sanitizers A*'s teardown (freeing a state table of a million entries) can outlast
-  // the engines' margin: the guard then fires after A* cleared its live counters and before the
-  // step was recorded, and writes zeros (seen once in the eighth session's test command). The
-  // Release stage runs this test; the race itself is open (docs/status.md, eighth session).
-  GTEST_SKIP() << "timing-dependent: A*'s teardown under the sanitizers can outlast the margin";
-#else
   double wall = 0;
   const auto start = std::chrono::steady_clock::now();
   Result run = flax_in(FLAX_SOURCE_DIR,
@@ -71,7 +64,6 @@ TEST_F(Limits, ATimeLimitedSearchWritesItsExpansions) {
   EXPECT_EQ(stats.find("\"expansions\": 0,"), std::string::npos) << stats;
   EXPECT_NE(stats.find("\"expansions\": "), std::string::npos) << stats;
   EXPECT_LT(wall, 1.0 + 0.5) << "wall " << wall << " s for a 1 s budget";
-#endif
 }
 
 TEST_F(Limits, GroundingBeyondTheMemoryLimitEndsWithExit22AndAMessage) {
