@@ -75,6 +75,16 @@ SokoGrid sokomindplus_grid(const LiftedTask& task);
 // for a plan that is not valid on the task.
 std::vector<SokoGrid> sokomindplus_states(const LiftedTask& task, const Plan& plan);
 
+// A sound proof that a SokomindPlus grid has no plan, or nullopt where none is found (the task
+// may still be unsolvable). Two facts, each a relaxation of the task: (1) frozen boxes: the
+// greatest set of boxes each of which has a wall or a box of the set beside it on both axes (one
+// horizontal and one vertical neighbour) can never move, since the first of them to move would
+// need both cells of an axis free; they are walls for good. (2) One goal box alone: removing a
+// box from a task only frees cells (its pushes become steps), so a goal box that cannot reach its
+// goal cell with only the robot, the walls and the frozen boxes (an exhaustive search of box cell
+// and robot cell) cannot reach it in the task. The reason names the box and the cells.
+std::optional<std::string> sokomindplus_dead_end(const SokoGrid& grid);
+
 // Pictures: the grid as SVG (walls dark, goal cells ringed in the colour of their box, goal
 // boxes coloured, clutter boxes grey, the robot a disc) and an HTML player that steps through a
 // plan (the frames are inline SVG; the page needs nothing else).

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <deque>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -300,6 +302,90 @@ std::vector<SokoGrid> sokomindplus_states(const LiftedTask& task, const Plan& pl
     grids.push_back(std::move(grid));
   }
   return grids;
+}
+
+std::optional<std::string> sokomindplus_dead_end(const SokoGrid& grid) {
+  const int n = grid.size;
+  const int cells = n * n;
+  auto inside = [n](int r, int c) { return r >= 0 && c >= 0 && r < n && c < n; };
+  std::vector<int> box_at(cells, -1);
+  for (size_t b = 0; b < grid.boxes.size(); ++b) {
+    if (grid.boxes[b] >= 0 && grid.boxes[b] < cells) box_at[grid.boxes[b]] = static_cast<int>(b);
+  }
+  // Frozen boxes: start from every box, drop those with a free cell on both sides of an axis
+  // ("free": not a wall, not the grid's edge, not a box still in the set) until nothing changes.
+  std::vector<bool> frozen(grid.boxes.size(), true);
+  auto blocks = [&](int r, int c) {
+    if (!inside(r, c)) return true;
+    const int cell = r * n + c;
+    return grid.wall[cell] || (box_at[cell] >= 0 && frozen[box_at[cell]]);
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (size_t b = 0; b < grid.boxes.size(); ++b) {
+      if (!frozen[b]) continue;
+      const int r = grid.boxes[b] / n, c = grid.boxes[b] % n;
+      const bool horizontal = blocks(r, c - 1) || blocks(r, c + 1);
+      const bool vertical = blocks(r - 1, c) || blocks(r + 1, c);
+      if (!horizontal || !vertical) {
+        frozen[b] = false;
+        changed = true;
+      }
+    }
+  }
+  std::vector<bool> solid = grid.wall;  // walls and frozen boxes
+  int frozen_count = 0;
+  for (size_t b = 0; b < grid.boxes.size(); ++b) {
+    if (frozen[b]) {
+      solid[grid.boxes[b]] = true;
+      ++frozen_count;
+    }
+  }
+  for (size_t b = 0; b < grid.boxes.size(); ++b) {
+    const int goal = grid.goal_cell[b];
+    const int start = grid.boxes[b];
+    if (goal < 0 || goal == start) continue;
+    if (frozen[b]) {
+      return fmt::format("goal box b{} at p{} can never move (frozen: a wall, the edge or a "
+                         "frozen box beside it on both axes), and its goal is p{}",
+                         b, start, goal);
+    }
+    // Exhaustive search of (box cell, robot cell) with this box alone.
+    std::vector<bool> seen(static_cast<size_t>(cells) * cells, false);
+    std::deque<std::pair<int, int>> open;
+    auto visit = [&](int box, int robot) {
+      const size_t key = static_cast<size_t>(box) * cells + robot;
+      if (seen[key]) return;
+      seen[key] = true;
+      open.emplace_back(box, robot);
+    };
+    visit(start, grid.robot);
+    bool reached = false;
+    while (!open.empty() && !reached) {
+      const auto [box, robot] = open.front();
+      open.pop_front();
+      const int rr = robot / n, rc = robot % n;
+      for (int d = 0; d < 4; ++d) {
+        const int r1 = rr + kDr[d], c1 = rc + kDc[d];
+        if (!inside(r1, c1) || solid[r1 * n + c1]) continue;
+        const int next = r1 * n + c1;
+        if (next != box) {
+          visit(box, next);
+          continue;
+        }
+        const int r2 = r1 + kDr[d], c2 = c1 + kDc[d];
+        if (!inside(r2, c2) || solid[r2 * n + c2]) continue;
+        if (r2 * n + c2 == goal) reached = true;
+        visit(r2 * n + c2, next);
+      }
+    }
+    if (!reached) {
+      return fmt::format("goal box b{} at p{} cannot reach its goal p{} even alone with the "
+                         "robot, the walls and the {} frozen boxes",
+                         b, start, goal, frozen_count);
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace flax::domains

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -87,16 +88,26 @@ SuiteSummary build_suite(const SuiteOptions& options, std::ostream* progress) {
   for (int64_t i = 0; i < options.count; ++i) {
     const uint64_t seed = task_seed(options.seed, static_cast<uint64_t>(i));
     const std::string name = fmt::format("{}_problem_{}", domain_name, i);
-    const std::string text =
-        domain_name == "sokomindplus"
-            ? sokomindplus_problem_text(generate_sokomindplus(options.soko, seed), name)
-            : generate_difficultlogistics(options.logistics, seed, name);
+    std::optional<std::string> dead_end;
+    std::string text;
+    if (domain_name == "sokomindplus") {
+      const SokoGrid grid = generate_sokomindplus(options.soko, seed);
+      if (options.solve) dead_end = sokomindplus_dead_end(grid);
+      text = sokomindplus_problem_text(grid, name);
+    } else {
+      text = generate_difficultlogistics(options.logistics, seed, name);
+    }
     ++summary.tried;
     std::string verdict = "generated";
     double seconds = 0;
     int64_t plan_length = -1;
     std::string plan_text;
-    if (options.solve) {
+    if (dead_end) {
+      // Proved unsolvable without a search (sokomindplus_dead_end): dropped as the planner's
+      // proofs are; the manifest says so and the progress line says why.
+      verdict = "unsolved";
+      ++summary.unsolved;
+    } else if (options.solve) {
       const LiftedTask task = parse_problem(text, name + ".pddl", domain);
       const training::SolveRun run =
           training::solve_for_dataset(task, options.engine, options.cap_seconds, 0);
@@ -143,8 +154,9 @@ SuiteSummary build_suite(const SuiteOptions& options, std::ostream* progress) {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const double eta =
           elapsed / static_cast<double>(i + 1) * static_cast<double>(options.count - i - 1);
-      *progress << fmt::format("task {}/{} {}: {} ({:.2f} s); kept {}/{}/{}/{}; ETA {:.0f} s\n",
-                               i + 1, options.count, name, verdict, seconds, summary.kept[0],
+      *progress << fmt::format("task {}/{} {}: {} ({:.2f} s{}); kept {}/{}/{}/{}; ETA {:.0f} s\n",
+                               i + 1, options.count, name, verdict, seconds,
+                               dead_end ? "; " + *dead_end : std::string(), summary.kept[0],
                                summary.kept[1], summary.kept[2], summary.kept[3], eta);
     }
     bool all_full = true;

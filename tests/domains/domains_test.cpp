@@ -17,6 +17,8 @@
 #include "flax/pddl.hpp"
 #include "flax/plan.hpp"
 #include "flax/rules.hpp"
+#include "flax/solve.hpp"
+#include "flax/solve.hpp"
 #include "test_data.hpp"
 
 namespace flax {
@@ -272,6 +274,71 @@ TEST(SokomindPlusGrid, TaskTextAndGridRoundTrip) {
   EXPECT_EQ(back.robot, grid.robot);
   EXPECT_EQ(back.boxes, grid.boxes);
   EXPECT_EQ(back.goal_cell, grid.goal_cell);
+}
+
+// 4 x 4, no border walls:
+//   . . . .      0  1  2  3
+//   . . . .      4  5  6  7
+//   . G # .      8  9 10 11      goal box b1 on p9, wall p10
+//   c . # R     12 13 14 15      clutter b0 on p12: in the corner, frozen; wall p14; robot p15
+// b1 cannot move sideways (wall p10) and the robot cannot reach p13 below it, so it can only be
+// pushed down to p13, where the frozen b0, the wall p14 and the grid's edge hold it for good.
+domains::SokoGrid cornered_soko_grid(int goal) {
+  domains::SokoGrid grid;
+  grid.size = 4;
+  grid.wall.assign(16, false);
+  grid.wall[10] = grid.wall[14] = true;
+  grid.robot = 15;
+  grid.boxes = {12, 9};
+  grid.goal_cell = {-1, goal};
+  return grid;
+}
+
+TEST(SokomindPlusDeadEnd, AGoalBoxThatCannotReachItsGoalAloneIsProvedDeadAndNamed) {
+  // The first grid is 4 x 4 (rows 0-3); its goal p1 lies above the box, which can never go up.
+  const auto reason = domains::sokomindplus_dead_end(cornered_soko_grid(1));
+  ASSERT_TRUE(reason.has_value());
+  EXPECT_NE(reason->find("goal box b1 at p9"), std::string::npos) << *reason;
+  EXPECT_NE(reason->find("goal p1"), std::string::npos) << *reason;
+  EXPECT_NE(reason->find("1 frozen boxes"), std::string::npos) << *reason;  // b0 in the corner
+  // p13 is reachable (one push down): no proof.
+  EXPECT_FALSE(domains::sokomindplus_dead_end(cornered_soko_grid(13)).has_value());
+  // A goal box already on its goal needs nothing; the small solvable grid is not dead.
+  EXPECT_FALSE(domains::sokomindplus_dead_end(cornered_soko_grid(9)).has_value());
+  EXPECT_FALSE(domains::sokomindplus_dead_end(small_soko_grid()).has_value());
+  // A frozen goal box off its goal: b1 in the corner p12 (b0 elsewhere).
+  domains::SokoGrid frozen = cornered_soko_grid(1);
+  frozen.boxes = {5, 12};
+  const auto frozen_reason = domains::sokomindplus_dead_end(frozen);
+  ASSERT_TRUE(frozen_reason.has_value());
+  EXPECT_NE(frozen_reason->find("can never move"), std::string::npos) << *frozen_reason;
+}
+
+TEST(SokomindPlusDeadEnd, EveryProofIsConfirmedByAnExhaustiveSearchOnSmallGeneratedTasks) {
+  // Soundness: on small reference-profile tasks, every task the check calls dead is proved
+  // unsolvable by blind A* over the whole task, and some are (the check is not vacuous).
+  domains::SokoOptions options;
+  options.size = 5;
+  options.wall_fraction = 0.25;
+  options.box_fraction = 0.16;
+  options.profile = domains::Profile::kReference;
+  int dead = 0, checked = 0;
+  for (uint64_t seed = 0; seed < 400 && dead < 4; ++seed) {
+    const domains::SokoGrid grid = domains::generate_sokomindplus(options, seed);
+    const auto reason = domains::sokomindplus_dead_end(grid);
+    if (!reason) continue;
+    ++dead;
+    const LiftedTask task = parse_problem(domains::sokomindplus_problem_text(grid), "<dead>",
+                                          domain("sokomindplus"));
+    SearchOptions search;
+    search.engine = "astar-blind";
+    search.node_limit = 2'000'000;
+    const SolveResult result = solve(task, search);
+    EXPECT_EQ(result.status, SearchStatus::kUnsolvable) << "seed " << seed << ": " << *reason;
+    ++checked;
+  }
+  EXPECT_GE(dead, 1);
+  EXPECT_EQ(checked, dead);
 }
 
 TEST(SokomindPlusPictures, TheSvgDrawsWallsBoxesGoalsAndRobotAndThePlayerEveryState) {
