@@ -99,6 +99,13 @@ struct MethodOptions {
   // pipeline, not only its last pruned step; the pipeline's steps keep their boundaries, and its
   // own fallback is the full task already running. Off by default.
   bool full_task_from_step1 = false;
+  // With full_task_from_step1: once step 1 (PLOI's attempts) has ended without a plan, the full
+  // task's turns are this many times alongside_quantum expansions (the pipeline's stay
+  // alongside_quantum): the pruned steps have spent their first slice in vain, so the full task
+  // gets the bigger share of the core for the rest of the call. 1: equal turns throughout (the
+  // default); SokomindPlus's DomainDefaults::full_task_weight (docs/methods.md, "The full task
+  // alongside"). Still counted in expansions, so deterministic.
+  double full_task_weight = 1.0;
   // Required by every method but pure: the GNN, or any other scorer (one score in [0, 1] per
   // object of the task, in object-id order). `scorer` wins when both are set.
   const ImportanceModel* model = nullptr;
@@ -202,6 +209,7 @@ struct DomainDefaults {
   // (MethodOptions::full_task_from_step1).
   bool full_task_alongside = false;
   bool full_task_from_step1 = false;
+  double full_task_weight = 1.0;  // MethodOptions::full_task_weight
 };
 
 // MazeNamo, SokomindPlus and DifficultLogistics (whose relaxation rules are Flax's corrected
@@ -247,6 +255,7 @@ struct MethodInputs {
   // unless their user set the option.
   bool full_task_alongside = false;
   bool full_task_from_step1 = false;
+  double full_task_weight = 1.0;
   std::optional<RelaxationRules> relaxation;
   std::optional<ComplementaryRules> complementary;
 };

@@ -66,6 +66,9 @@ struct PlanOptions {
   // When the full task runs beside the last pruned step: "after" or "alongside"; empty: the
   // domain's default (DomainDefaults::full_task_alongside: alongside for flax on SokomindPlus).
   std::string full_task;
+  // With the full task throughout: its turns after a fruitless step 1, in the pipeline's
+  // (MethodOptions::full_task_weight); 0: the domain's default.
+  double full_task_weight = 0.0;
   bool explain = false;
   // 1 (the default): the method alone, deterministic; 0: default_threads(), the machine's cores.
   int threads = 1;
@@ -208,6 +211,8 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.full_probe_fraction = options.full_probe_fraction;
   method_options.full_task_alongside = full_task_alongside(options, inputs);
   method_options.full_task_from_step1 = full_task_from_step1(options, inputs);
+  method_options.full_task_weight =
+      options.full_task_weight > 0 ? options.full_task_weight : inputs.full_task_weight;
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
   method_options.grounding.focus = parse_focus_mode(options.focus_order);
   method_options.grounding.focus_penalty = options.focus_penalty;
@@ -650,6 +655,11 @@ std::function<int()> setup(CLI::App& app) {
                  "the domain's (alongside for flax on SokomindPlus, after elsewhere; "
                  "docs/methods.md)")
       ->check(CLI::IsMember({"after", "alongside", "throughout"}));
+  app.add_option("--full-task-weight", options->full_task_weight,
+                 "with the full task throughout: once step 1 has ended without a plan, the "
+                 "full task's turns are W times the pipeline's (default: the domain's, 1 "
+                 "elsewhere; docs/methods.md)")
+      ->check(CLI::Range(0.01, 1000.0));
   app.add_flag("--no-fallback", options->no_fallback,
                "paper-faithful: never fall back to the full task when a method would give up");
   app.add_option("--probe-nodes", options->probe_nodes,

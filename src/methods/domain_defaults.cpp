@@ -31,9 +31,12 @@ const std::vector<DomainDefaults>& shipped_domains() {
       // became a wall on a goal box's way is unsolvable without a proof in reach, and PLOI's last
       // attempt (until B/6) and step 3 (until 3B/4) would search it while the full task often
       // needs a few seconds (docs/methods.md, "The full task alongside";
-      // docs/results/domains-calibrated.md, eighth session).
+      // docs/results/domains-calibrated.md, eighth session). Once step 1 has ended without a
+      // plan the full task gets four turns to the pipeline's one (MethodOptions::
+      // full_task_weight): on the calibrated suites the full task won nearly every task the
+      // pair solved after step 1 (ninth session).
       {"sokomindplus", "SokomindPlus", "rules/sokomindplus_relaxation_rules_1.json",
-       "rules/sokomindplus_complementary_rules.json", true, true},
+       "rules/sokomindplus_complementary_rules.json", true, true, 4.0},
       // The reference relaxation file names `loc-empty`, which the domain does not declare, and
       // is refused; the corrected file marks `ground-free` instead (docs/rules.md).
       {"difficultlogistics", "DifficultLogistics",
@@ -125,6 +128,7 @@ MethodInputs locate_method_inputs(const MethodRequest& request, const Domain& do
   const Method method = inputs.method;
   inputs.full_task_alongside = method == Method::kFlax && defaults.full_task_alongside;
   inputs.full_task_from_step1 = inputs.full_task_alongside && defaults.full_task_from_step1;
+  inputs.full_task_weight = inputs.full_task_from_step1 ? defaults.full_task_weight : 1.0;
   auto require = [&](const std::string& path, const char* what, const std::string& option,
                      const std::string& shipped_file) {
     if (!path.empty()) return;

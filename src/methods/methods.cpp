@@ -1,6 +1,7 @@
 // The five methods as policies over restrict / relax / complement / solve.
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -80,7 +81,16 @@ bool is_budget_status(SearchStatus status) {
 // The hand-overs are counted in expansions, so which side finishes first does not depend on time.
 class Turns {
  public:
-  explicit Turns(int64_t quantum) : quantum_(std::max<int64_t>(quantum, 1)) {}
+  explicit Turns(int64_t quantum) {
+    quantum_[0] = quantum_[1] = std::max<int64_t>(quantum, 1);
+  }
+
+  // `side`'s turns from its next one on. Called by the other side during its own turn (so
+  // `side` is waiting and the change falls at the same expansion on every run).
+  void set_quantum(int side, int64_t quantum) {
+    std::lock_guard lock(mutex_);
+    quantum_[side] = std::max<int64_t>(quantum, 1);
+  }
 
   // Blocks until it is `side`'s turn (or the other side has ended).
   void wait_for(int side) {
@@ -90,7 +100,7 @@ class Turns {
 
   // `side`'s expansion hook. count_[side] is only touched by its own thread.
   void tick(int side) {
-    if (++count_[side] < quantum_) return;
+    if (++count_[side] < quantum_[side].load(std::memory_order_relaxed)) return;
     count_[side] = 0;
     std::unique_lock lock(mutex_);
     if (ended_[1 - side]) return;
@@ -108,7 +118,7 @@ class Turns {
   }
 
  private:
-  const int64_t quantum_;
+  std::atomic<int64_t> quantum_[2];
   std::mutex mutex_;
   std::condition_variable ready_;
   int turn_ = 0;
@@ -153,10 +163,14 @@ class MethodRun {
         ploi_phase(budget_);
         break;
       case Method::kPloiComp:
-        if (!ploi_phase(boundary(options_.step2_fraction)) && !finished()) complement_phase();
+        if (!ploi_phase(boundary(options_.step2_fraction)) && !finished()) {
+          weigh_full_side();
+          complement_phase();
+        }
         break;
       case Method::kPloiRelax:
         if (!ploi_phase(boundary(options_.step1_fraction)) && !finished()) {
+          weigh_full_side();
           if (relax_phase(boundary(options_.step2_fraction)) || finished()) break;
           if (rough_plan_failed_ && !options_.fallback) break;
           final_attempt(StepKind::kEnhanced, set_ids(), {});
@@ -164,12 +178,23 @@ class MethodRun {
         break;
       case Method::kFlax:
         if (!ploi_phase(boundary(options_.step1_fraction)) && !finished()) {
+          weigh_full_side();
           if (relax_phase(boundary(options_.step2_fraction)) || finished()) break;
           if (rough_plan_failed_ && !options_.fallback) break;
           complement_phase();
         }
         break;
     }
+  }
+
+  // Step 1 ended without a plan: the full side beside the pipeline gets its bigger turns
+  // (MethodOptions::full_task_weight). This thread holds the turn here.
+  void weigh_full_side() {
+    if (!beside_ || options_.full_task_weight == 1.0) return;
+    const double quantum =
+        static_cast<double>(std::max<int64_t>(options_.alongside_quantum, 1)) *
+        options_.full_task_weight;
+    beside_->turns.set_quantum(1, static_cast<int64_t>(std::clamp(quantum, 1.0, 1e15)));
   }
 
   // The full side beside the whole pipeline (MethodOptions::full_task_from_step1).

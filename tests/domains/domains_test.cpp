@@ -150,7 +150,10 @@ TEST(DomainDefaults, OnlySokomindPlusRunsTheFullTaskAlongsideFlaxsLastPrunedStep
   for (const DomainDefaults& d : shipped_domains()) {
     EXPECT_EQ(d.full_task_alongside, d.domain == "sokomindplus") << d.domain;
     EXPECT_EQ(d.full_task_from_step1, d.domain == "sokomindplus") << d.domain;
+    // The full task's bigger turns after a fruitless step 1: SokomindPlus only.
+    EXPECT_EQ(d.full_task_weight, d.domain == "sokomindplus" ? 4.0 : 1.0) << d.domain;
   }
+  EXPECT_EQ(domain_defaults("Blocks").full_task_weight, 1.0);
   EXPECT_FALSE(domain_defaults("Blocks").full_task_alongside);
   EXPECT_FALSE(domain_defaults("Blocks").full_task_from_step1);
   for (const char* name : {"mazenamo", "sokomindplus", "difficultlogistics"}) {
@@ -165,6 +168,8 @@ TEST(DomainDefaults, OnlySokomindPlusRunsTheFullTaskAlongsideFlaxsLastPrunedStep
       const MethodInputs inputs = locate_method_inputs(request, *domain(name));
       EXPECT_EQ(inputs.full_task_alongside, soko && std::string(method) == "flax") << method;
       EXPECT_EQ(inputs.full_task_from_step1, soko && std::string(method) == "flax") << method;
+      EXPECT_EQ(inputs.full_task_weight, soko && std::string(method) == "flax" ? 4.0 : 1.0)
+          << method;
     }
   }
 }

@@ -411,6 +411,48 @@ TEST(Methods, FullTaskFromStep1RunsBesideTheWholePipeline) {
   }
 }
 
+TEST(Methods, FullTaskWeightGivesTheFullTaskBiggerTurnsOnceStep1HasEndedWithoutAPlan) {
+  const MethodOptions defaults;
+  EXPECT_EQ(defaults.full_task_weight, 1.0);
+  LiftedTask task = maze(kShortcut);
+  const int n = 9;
+  const std::string shortcut = cell(task, 1, 4, n);
+  MethodOptions options = options_for(Method::kFlax);
+  options.scorer = scorer({{shortcut, 0.0}});
+  options.exhaustive_check.nodes = 0;
+  options.full_task_alongside = true;
+  options.full_task_from_step1 = true;
+  options.alongside_quantum = 1;
+  // Step 1 and step 2 get no time, so step 1 ends without a plan at once; step 3's set lacks
+  // the shortcut (the long way) and the full task wins beside it.
+  options.step1_fraction = 0.0;
+  options.step2_fraction = 0.0;
+  auto pair = [&](double weight) {
+    options.full_task_weight = weight;
+    MethodResult result = run_method(task, options);
+    EXPECT_EQ(result.status, SearchStatus::kSolved);
+    EXPECT_TRUE(result.plan && validate(task, *result.plan).valid);
+    EXPECT_GE(result.steps.size(), 2u);
+    if (result.steps.size() < 2) return std::pair<int64_t, int64_t>{-1, -1};
+    const StepReport& pruned = result.steps[result.steps.size() - 2];
+    const StepReport& full = result.steps.back();
+    EXPECT_EQ(pruned.step, StepKind::kComplement);
+    EXPECT_EQ(full.step, StepKind::kFallback);
+    EXPECT_EQ(full.status, SearchStatus::kSolved);
+    return std::pair{pruned.search.expansions, full.search.expansions};
+  };
+  const auto [equal_pruned, equal_full] = pair(1.0);
+  ASSERT_GT(equal_full, 8);
+  EXPECT_NEAR(equal_pruned, equal_full, 1);  // one expansion each a turn
+  const auto [weighted_pruned, weighted_full] = pair(4.0);
+  EXPECT_EQ(weighted_full, equal_full);  // the full task's own search is the same
+  // Four expansions of the full task to each of the pipeline's.
+  EXPECT_NEAR(static_cast<double>(weighted_pruned), equal_full / 4.0, 1.0);
+  const auto again = pair(4.0);
+  EXPECT_EQ(again.first, weighted_pruned);  // counted in expansions: the same every run
+  EXPECT_EQ(again.second, weighted_full);
+}
+
 TEST(Methods, FullTaskAlongsideRunsAloneOnceThePrunedSetIsProvedUnsolvable) {
   // FallbackPlansOnFullTaskWhenFinalTaskFails's task: step 3's set lacks the light box and is
   // proved unsolvable at once; the full task then solves it, as the fallback after it would.
