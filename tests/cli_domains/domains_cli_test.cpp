@@ -105,6 +105,13 @@ TEST_F(DomainsCli, PlanRunsTheFullTaskAlongsideOnSokomindPlusOnlyByDefault) {
   const Result bad = flax("plan " + domain + " " + task + " --full-task sideways");
   EXPECT_EQ(bad.code, 2) << bad.err;
   EXPECT_NE(bad.err.find("--full-task"), std::string::npos) << bad.err;
+  const Result weighted =
+      flax("plan " + domain + " " + task + " --time-limit 60 --full-task-weight 2");
+  EXPECT_EQ(weighted.code, 0) << weighted.err;
+  EXPECT_NE(weighted.err.find(note), std::string::npos) << weighted.err;
+  const Result bad_weight = flax("plan " + domain + " " + task + " --full-task-weight 0");
+  EXPECT_EQ(bad_weight.code, 2) << bad_weight.err;
+  EXPECT_NE(bad_weight.err.find("--full-task-weight"), std::string::npos) << bad_weight.err;
 
   const std::string maze_domain = quote(source("data/domains/mazenamo.pddl"));
   const std::string maze = quote(source("data/examples/mazenamo_10x10.pddl"));
@@ -188,6 +195,24 @@ TEST_F(DomainsCli, GenerateReferenceProfileIsTheSameTwiceAndKeepsTooHardTasks) {
   EXPECT_NE(kept.out.find("too-hard 2"), std::string::npos) << kept.out;
   EXPECT_FALSE(slurp(path("re") + "/too-hard/difficultlogistics_problem_0.pddl").empty());
   EXPECT_FALSE(slurp(path("re") + "/too-hard/domain.pddl").empty());
+}
+
+TEST_F(DomainsCli, GenerateDropsTheSokomindPlusTasksItProvesDead) {
+  // The calibrated 18x18 suite's task 3 (seed 21): its goal box b49 can only be pushed into a
+  // corner (docs/results/domains-calibrated.md, ninth session). A cap no search meets keeps the
+  // others as too hard without solving them; the proof needs no search.
+  const Result run = flax(
+      "generate --domain sokomindplus --profile reference --size 18 --count 4 --seed 21 "
+      "--cap 0.000001 --thresholds 0.000001,0.000001,0.000001 --keep-too-hard --out " +
+      quote(path("dead")));
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(run.out.find("too-hard 3; discarded: unsolved 1"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("sokomindplus_problem_3: unsolved"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("goal box b49 at p289 cannot reach its goal p182"), std::string::npos)
+      << run.err;
+  EXPECT_NE(slurp(path("dead") + "/manifest.tsv").find("\tunsolved\t"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(path("dead") + "/too-hard/sokomindplus_problem_3.pddl"));
+  EXPECT_TRUE(std::filesystem::exists(path("dead") + "/too-hard/sokomindplus_problem_2.pddl"));
 }
 
 TEST_F(DomainsCli, RenderDrawsASokomindPlusTaskAndPlaysAPlan) {
