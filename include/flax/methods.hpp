@@ -106,6 +106,8 @@ struct MethodOptions {
   // default); SokomindPlus's DomainDefaults::full_task_weight (docs/methods.md, "The full task
   // alongside"). Still counted in expansions, so deterministic.
   double full_task_weight = 1.0;
+  // The same during step 1 (from the first turn on); 1: equal turns there (the default).
+  double full_task_weight_step1 = 1.0;
   // Required by every method but pure: the GNN, or any other scorer (one score in [0, 1] per
   // object of the task, in object-id order). `scorer` wins when both are set.
   const ImportanceModel* model = nullptr;
@@ -210,6 +212,7 @@ struct DomainDefaults {
   bool full_task_alongside = false;
   bool full_task_from_step1 = false;
   double full_task_weight = 1.0;  // MethodOptions::full_task_weight
+  double full_task_weight_step1 = 1.0;
 };
 
 // MazeNamo, SokomindPlus and DifficultLogistics (whose relaxation rules are Flax's corrected
@@ -256,6 +259,7 @@ struct MethodInputs {
   bool full_task_alongside = false;
   bool full_task_from_step1 = false;
   double full_task_weight = 1.0;
+  double full_task_weight_step1 = 1.0;
   std::optional<RelaxationRules> relaxation;
   std::optional<ComplementaryRules> complementary;
 };

@@ -136,6 +136,7 @@ PlanRun run_plan(const LiftedTask& task, const PlanArgs& args) {
   options.full_task_from_step1 =
       args.full_task.empty() ? run.inputs.full_task_from_step1 : args.full_task == "throughout";
   options.full_task_weight = run.inputs.full_task_weight;  // the domain's (1 but on SokomindPlus)
+  options.full_task_weight_step1 = run.inputs.full_task_weight_step1;
   options.model = run.inputs.model ? &*run.inputs.model : nullptr;
   options.relaxation_rules = run.inputs.relaxation ? &*run.inputs.relaxation : nullptr;
   options.complementary_rules = run.inputs.complementary ? &*run.inputs.complementary : nullptr;

@@ -69,6 +69,7 @@ struct PlanOptions {
   // With the full task throughout: its turns after a fruitless step 1, in the pipeline's
   // (MethodOptions::full_task_weight); 0: the domain's default.
   double full_task_weight = 0.0;
+  double full_task_weight_step1 = 0.0;  // the same during step 1; 0: the domain's default
   bool explain = false;
   // 1 (the default): the method alone, deterministic; 0: default_threads(), the machine's cores.
   int threads = 1;
@@ -213,6 +214,9 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.full_task_from_step1 = full_task_from_step1(options, inputs);
   method_options.full_task_weight =
       options.full_task_weight > 0 ? options.full_task_weight : inputs.full_task_weight;
+  method_options.full_task_weight_step1 = options.full_task_weight_step1 > 0
+                                              ? options.full_task_weight_step1
+                                              : inputs.full_task_weight_step1;
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
   method_options.grounding.focus = parse_focus_mode(options.focus_order);
   method_options.grounding.focus_penalty = options.focus_penalty;
@@ -659,6 +663,9 @@ std::function<int()> setup(CLI::App& app) {
                  "with the full task throughout: once step 1 has ended without a plan, the "
                  "full task's turns are W times the pipeline's (default: the domain's, 1 "
                  "elsewhere; docs/methods.md)")
+      ->check(CLI::Range(0.01, 1000.0));
+  app.add_option("--full-task-weight-step1", options->full_task_weight_step1,
+                 "the same during step 1 (default: the domain's, 1 elsewhere)")
       ->check(CLI::Range(0.01, 1000.0));
   app.add_flag("--no-fallback", options->no_fallback,
                "paper-faithful: never fall back to the full task when a method would give up");

@@ -129,6 +129,8 @@ MethodInputs locate_method_inputs(const MethodRequest& request, const Domain& do
   inputs.full_task_alongside = method == Method::kFlax && defaults.full_task_alongside;
   inputs.full_task_from_step1 = inputs.full_task_alongside && defaults.full_task_from_step1;
   inputs.full_task_weight = inputs.full_task_from_step1 ? defaults.full_task_weight : 1.0;
+  inputs.full_task_weight_step1 =
+      inputs.full_task_from_step1 ? defaults.full_task_weight_step1 : 1.0;
   auto require = [&](const std::string& path, const char* what, const std::string& option,
                      const std::string& shipped_file) {
     if (!path.empty()) return;

@@ -189,11 +189,11 @@ class MethodRun {
 
   // Step 1 ended without a plan: the full side beside the pipeline gets its bigger turns
   // (MethodOptions::full_task_weight). This thread holds the turn here.
-  void weigh_full_side() {
-    if (!beside_ || options_.full_task_weight == 1.0) return;
+  void weigh_full_side() { weigh_full_side(options_.full_task_weight); }
+  void weigh_full_side(double weight) {
+    if (!beside_) return;
     const double quantum =
-        static_cast<double>(std::max<int64_t>(options_.alongside_quantum, 1)) *
-        options_.full_task_weight;
+        static_cast<double>(std::max<int64_t>(options_.alongside_quantum, 1)) * weight;
     beside_->turns.set_quantum(1, static_cast<int64_t>(std::clamp(quantum, 1.0, 1e15)));
   }
 
@@ -220,6 +220,7 @@ class MethodRun {
       }
       run.beside_ = std::make_unique<Beside>(o.alongside_quantum);
       Beside& side = *run.beside_;
+      run.weigh_full_side(o.full_task_weight_step1);
       forward_.emplace(o.stop, Forward{&side.stop});
       run.budget_ = run.budget_.with_stop(side.stop.get_token());
       side.report.step = StepKind::kFallback;

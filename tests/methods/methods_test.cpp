@@ -414,6 +414,7 @@ TEST(Methods, FullTaskFromStep1RunsBesideTheWholePipeline) {
 TEST(Methods, FullTaskWeightGivesTheFullTaskBiggerTurnsOnceStep1HasEndedWithoutAPlan) {
   const MethodOptions defaults;
   EXPECT_EQ(defaults.full_task_weight, 1.0);
+  EXPECT_EQ(defaults.full_task_weight_step1, 1.0);
   LiftedTask task = maze(kShortcut);
   const int n = 9;
   const std::string shortcut = cell(task, 1, 4, n);
@@ -451,6 +452,23 @@ TEST(Methods, FullTaskWeightGivesTheFullTaskBiggerTurnsOnceStep1HasEndedWithoutA
   const auto again = pair(4.0);
   EXPECT_EQ(again.first, weighted_pruned);  // counted in expansions: the same every run
   EXPECT_EQ(again.second, weighted_full);
+  // full_task_weight_step1: the same from the first turn, beside PLOI's attempt (step 1 now has
+  // its time; FullTaskFromStep1RunsBesideTheWholePipeline's race, the full task winning).
+  options.step1_fraction = MethodOptions{}.step1_fraction;
+  options.step2_fraction = MethodOptions{}.step2_fraction;
+  options.full_task_weight = 1.0;
+  MethodResult equal = run_method(task, options);
+  options.full_task_weight_step1 = 4.0;
+  MethodResult early = run_method(task, options);
+  ASSERT_EQ(equal.steps.size(), 2u);
+  ASSERT_EQ(early.steps.size(), 2u);
+  EXPECT_EQ(early.steps[0].step, StepKind::kPloi);
+  EXPECT_EQ(early.steps[1].step, StepKind::kFallback);
+  EXPECT_EQ(early.steps[1].search.expansions, equal.steps[1].search.expansions);
+  EXPECT_NEAR(static_cast<double>(equal.steps[0].search.expansions),
+              static_cast<double>(equal.steps[1].search.expansions), 1.0);
+  EXPECT_NEAR(static_cast<double>(early.steps[0].search.expansions),
+              equal.steps[1].search.expansions / 4.0, 1.0);
 }
 
 TEST(Methods, FullTaskAlongsideRunsAloneOnceThePrunedSetIsProvedUnsolvable) {
