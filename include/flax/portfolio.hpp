@@ -1,5 +1,5 @@
-// Portfolio: several methods on one task at once, one thread each, under one deadline; the first
-// plan valid on the full task wins and the others stop at once.
+// Portfolio: several methods on one task at once, one thread each, under one deadline; the
+// first answer on a virtual clock of counted work wins (deterministic), and the others stop.
 //
 // Members (portfolio_members(), for `flax plan --threads N`): the chosen method and engine
 // first; then `pure` with the same engine (the full task: it wins where pruning only costs
@@ -10,22 +10,29 @@
 // member probes (MethodOptions::probe_nodes = 0): the pure member is the probe.
 //
 // Contract:
-// - Every member is its prepare hook, if any, then run_method() (flax/methods.hpp) with the stop
-//   token of one std::stop_source added; the deadline, the memory limit and the node limit are each member's own options (the
-//   memory limit is the process's: members share it). A member whose result carries a plan (valid
-//   on the full task: run_method's contract) requests the stop; every member polls it where it
-//   polls its deadline (grounding, every engine), so the others return within milliseconds.
-// - The winner is the member whose valid plan came first in time; when several members return a
-//   plan before they see the stop, the lowest member index among them wins (a deterministic tie
-//   rule). So the output is deterministic whenever one member alone can finish first (e.g. all
-//   but one stop by proof or limit, or one is much faster); which member wins a close race, and so
-//   the plan, can depend on timing. With one member this is run_method() itself, bit for bit.
-// - When no member finds a plan: the first member that proved the full task unsolvable gives
-//   kUnsolvable; else the status of member 0 (the chosen method) is the result's.
-// - Exceptions of a member (bad input, internal errors) are rethrown after every member stopped.
+// - Every member is its prepare hook, if any, then run_method() (flax/methods.hpp) with a stop
+//   token of its own added; the deadline, the memory limit and the node limit are each member's
+//   own options (the memory limit is the process's: members share it). Every member polls its
+//   stop where it polls its deadline (grounding, every engine).
+// - The virtual clock (flax/work_meter.hpp): each member counts its work (grounding's loops,
+//   engine set-up, expansions weighted by the task's size, GNN scoring) on a meter of its own.
+//   An answer is a plan (valid on the full task: run_method's contract), a proof that the full
+//   task is unsolvable, or an exception. A member that answers at work count w does not win at
+//   once: every other member runs on until its own count passes w (then it stops: it can no
+//   longer answer sooner) or it ends; members already past w stop at once. The winner is the
+//   answer with the smallest (work count, member index). Work counts are deterministic, so the
+//   winner, and with it the plan, does not depend on timing, the machine or its load: only
+//   where a wall-clock limit ends a member (its budget, its slices) can it change, as with one
+//   thread. The cost: the call returns when the last member has passed the winner's count, not
+//   when the first plan arrives (docs/methods.md, "Determinism").
+// - When no member answers: the status of member 0 (the chosen method) is the result's.
+// - The winner's exception, if the winner is one, is rethrown after every member stopped; a
+//   member's exception after the winner's answer is ignored (it could not have come first).
+// - With one member this is run_method() itself, bit for bit.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -51,7 +58,9 @@ std::vector<PortfolioMember> portfolio_members(const MethodOptions& chosen, int 
 struct PortfolioMemberResult {
   std::string name;
   MethodResult result;
-  bool stopped = false;    // it was still running when the winner was found
+  bool stopped = false;    // the clock stopped it: it could no longer answer first
+  uint64_t work = 0;       // its work count when it returned (flax/work_meter.hpp)
+  double finished_at = 0;  // seconds from the portfolio's start to its return
 };
 
 struct PortfolioResult {
@@ -63,7 +72,9 @@ struct PortfolioResult {
 
 PortfolioResult run_portfolio(const LiftedTask& task, const std::vector<PortfolioMember>& members);
 
-// std::thread::hardware_concurrency(), at least 1: the default of `flax plan --threads`.
+// The cores this process may run on: std::thread::hardware_concurrency(), or fewer where its CPU
+// affinity allows fewer (taskset, a cpuset); at least 1, at most 64. The default of
+// `flax plan --threads`.
 int default_threads();
 
 }  // namespace flax

@@ -122,8 +122,10 @@ struct PortfolioMemberRecord {
   RunStatus status = RunStatus::kError;
   double seconds = 0;           // its wall time
   int64_t steps = 0;            // its planning attempts
-  bool stopped = false;         // cancelled when another member won
+  bool stopped = false;         // stopped by the clock: it could no longer answer first
   int64_t plan_cost = 0;        // of its valid plan (0: none)
+  int64_t work = 0;             // its count on the virtual clock when it returned (flax/work_meter.hpp)
+  double finished_at = 0;       // seconds from the portfolio's start to its return
 };
 
 struct PortfolioRecord {

@@ -84,6 +84,10 @@ struct SearchResult {
 // and C++ forbids a function and a namespace of the same name in one scope.
 SearchResult run_search(const GroundTask& task, const SearchOptions& options);
 
+// The units one expansion counts on the portfolio's virtual clock (flax/work_meter.hpp) while
+// run_search() searches `task`: grows with its operators, since an evaluation walks them.
+uint64_t expansion_work_units_for(const GroundTask& task);
+
 // A cheap proof that `task` has no plan (docs/methods.md, "No wasted slices"). For each goal
 // variable in turn (skipping those already in an earlier pattern), the projection onto it and
 // the variables that most often condition its changes (within `max_states` abstract states),

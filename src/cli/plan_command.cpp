@@ -67,8 +67,9 @@ struct PlanOptions {
   // domain's default (DomainDefaults::full_task_alongside: alongside for flax on SokomindPlus).
   std::string full_task;
   bool explain = false;
-  // 1 (the default): the method alone, deterministic; 0: default_threads(), the machine's cores.
-  int threads = 1;
+  // 0 (the default): default_threads(), the machine's cores; 1: the method alone. Deterministic
+  // either way (the portfolio's virtual clock, flax/portfolio.hpp).
+  int threads = 0;
   std::string grounding = "auto";  // auto, full or partial (flax/solve.hpp)
   std::string focus_order = to_string(GroundingPolicy{}.focus);  // off, after-cap or always
   int64_t focus_penalty = GroundingPolicy{}.focus_penalty;
@@ -233,7 +234,8 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
           .name = member.name, .status = run_status(member.result.status),
           .seconds = member.result.seconds,
           .steps = static_cast<int64_t>(member.result.steps.size()),
-          .stopped = member.stopped, .plan_cost = member.result.plan ? member.result.plan_cost : 0});
+          .stopped = member.stopped, .plan_cost = member.result.plan ? member.result.plan_cost : 0,
+          .work = static_cast<int64_t>(member.work), .finished_at = member.finished_at});
     }
   }
   outcome.method = to_string(inputs.method);
@@ -561,7 +563,7 @@ int run_plan(const PlanOptions& options) {
         guard.reset();
       }
     }
-    live_search_counters().enabled.store(options.threads == 1);
+    live_search_counters().enabled.store((options.threads > 0 ? options.threads : default_threads()) == 1);
     cap_address_space(options.memory_limit_mb);
     try {
       outcome = plan_with_method(*task, options, inputs, deadline, &log);
@@ -658,10 +660,10 @@ std::function<int()> setup(CLI::App& app) {
                  "(docs/methods.md, \"The probe\")")
       ->check(CLI::Range(int64_t{0}, int64_t{1} << 40));
   app.add_option("--threads", options->threads,
-                 "portfolio members run at once, one thread each (default 1: the method alone, "
-                 "deterministic; 0: the machine's cores): the method, pure, pure with the other "
-                 "engine, a second importance schedule; the first valid plan wins, the others "
-                 "stop, and which wins a close race depends on timing (docs/methods.md)")
+                 "portfolio members run at once, one thread each (default 0: the machine's "
+                 "cores; 1: the method alone): the method, pure, pure with the other engine, a "
+                 "second importance schedule; the first answer on a clock of counted work wins, "
+                 "so the result is the same on every run (docs/methods.md)")
       ->check(CLI::Range(0, 64));
   app.add_option("--grounding", options->grounding,
                  "auto (default), full or partial: auto grounds the whole task unless its "

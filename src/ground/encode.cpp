@@ -5,6 +5,7 @@
 
 #include "base/state_packing.hpp"
 #include "flax/errors.hpp"
+#include "flax/work_meter.hpp"
 
 namespace flax::grounding {
 
@@ -51,7 +52,7 @@ std::optional<std::string> encode(const EncodingInput& in, const Deadline& deadl
   std::vector<FactPair> pre_facts, eff_facts;
   for (size_t position = 0; position < order.size(); ++position) {
     const int32_t op = order[position];
-    if ((position & 4095) == 0 && deadline.expired()) throw TimeUp{};
+    if ((position & 4095) == 0 && (count_work(4096), deadline.expired())) throw TimeUp{};
     bool applicable = true;
     touched.clear();
     auto set_pre = [&](FactPair f) {

@@ -4,6 +4,8 @@
 #include <deque>
 #include <set>
 
+#include "flax/work_meter.hpp"
+
 namespace flax::grounding {
 namespace {
 
@@ -73,7 +75,7 @@ class Synthesizer {
     }
     std::vector<Invariant> proven;
     while (!queue_.empty() && examined_ < kMaxCandidates) {
-      if ((examined_ & 63) == 0 && deadline_.expired()) break;
+      if ((examined_ & 63) == 0 && (count_work(64), deadline_.expired())) break;
       Invariant candidate = std::move(queue_.front());
       queue_.pop_front();
       ++examined_;

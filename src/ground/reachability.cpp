@@ -7,6 +7,8 @@
 #include <optional>
 #include <queue>
 
+#include "flax/work_meter.hpp"
+
 namespace flax::grounding {
 namespace {
 
@@ -49,7 +51,7 @@ class Explorer {
     for (int32_t next = 0; next < result_.atoms.size(); ++next) {
       const PredicateId predicate = result_.atoms.predicate(next);
       if (!result_.fluent_predicate[predicate]) continue;
-      if ((next & 255) == 0 && deadline_.expired()) throw TimeUp{};
+      if ((next & 255) == 0 && (count_work(256), deadline_.expired())) throw TimeUp{};
       process(next);
     }
     return std::move(result_);
@@ -134,7 +136,7 @@ class Explorer {
         break;
       }
       queue_.pop();
-      if ((++popped & 255) == 0 && deadline_.expired()) throw TimeUp{};
+      if ((++popped & 255) == 0 && (count_work(256), deadline_.expired())) throw TimeUp{};
       process(id);
     }
     outcome.instances_seen = result_.num_instances();
@@ -406,7 +408,7 @@ class Explorer {
   }
 
   void poll() {
-    if ((++work_ & 4095) == 0 && deadline_.expired()) throw TimeUp{};
+    if ((++work_ & 4095) == 0 && (count_work(4096), deadline_.expired())) throw TimeUp{};
   }
 
   // Runs the join of `schema` with its positive literal `trigger` (or none: -1) bound to
@@ -549,7 +551,7 @@ class Explorer {
   }
 
   void emit(const CompiledSchema& schema) {
-    if ((++emitted_ & 4095) == 0 && deadline_.expired()) throw TimeUp{};
+    if ((++emitted_ & 4095) == 0 && (count_work(4096), deadline_.expired())) throw TimeUp{};
     if (emitted_ > max_instances_) throw TooManyInstances{};
     result_.action.push_back(schema.id);
     result_.args.insert(result_.args.end(), binding_.begin(), binding_.end());

@@ -7,6 +7,7 @@
 
 #include "flax/errors.hpp"
 #include "flax/ground_restrict.hpp"
+#include "flax/work_meter.hpp"
 
 namespace flax {
 namespace grounding {
@@ -86,7 +87,7 @@ Exploration restrict_exploration(const LiftedTask& full_task, const Exploration&
   };
   for (int32_t i : index.without_pre) try_fire(i);
   for (size_t next = 0; next < queue.size(); ++next) {
-    if ((next & 1023) == 0 && deadline.expired()) throw TimeUp{};
+    if ((next & 1023) == 0 && (count_work(1024), deadline.expired())) throw TimeUp{};
     const int32_t atom = queue[next];
     for (uint32_t k = index.watch_begin[atom]; k < index.watch_begin[atom + 1]; ++k) {
       const int32_t i = index.watchers[k];

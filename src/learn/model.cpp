@@ -12,6 +12,7 @@
 
 #include "flax/errors.hpp"
 #include "flax/learn.hpp"
+#include "flax/work_meter.hpp"
 #include "jsonio/read.hpp"
 #include "learn/model_impl.hpp"
 
@@ -22,6 +23,8 @@ using Json = nlohmann::ordered_json;
 
 constexpr const char* kFormatName = "flax-importance-model";
 constexpr int kFormatVersion = 1;
+// Virtual-clock units (flax/work_meter.hpp) per node and edge of a scored graph.
+constexpr uint64_t kGnnWorkPerElement = 64;
 
 std::string lower(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
@@ -133,6 +136,8 @@ std::vector<float> ImportanceModel::logits(const RelationalGraph& graph) const {
   // scoring (training evaluation, benchmarks, a long-lived planner) does not churn the allocator.
   thread_local learn::GnnWorkspace<float> workspace;
   impl_->network.forward(batch, workspace);
+  // The portfolio's virtual clock (flax/work_meter.hpp): message passing is linear in the graph.
+  count_work(kGnnWorkPerElement * static_cast<uint64_t>(graph.num_nodes + graph.num_edges));
   return std::vector<float>(workspace.logits.data(), workspace.logits.data() + graph.num_nodes);
 }
 

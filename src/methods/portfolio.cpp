@@ -1,13 +1,21 @@
-// The portfolio: members on threads, the first valid plan wins (contract in
+// The portfolio: members on threads, the first answer on the virtual clock wins (contract in
 // include/flax/portfolio.hpp).
 #include "flax/portfolio.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <exception>
+#include <limits>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <stop_token>
 #include <thread>
+
+#include "flax/work_meter.hpp"
 
 namespace flax {
 
@@ -26,8 +34,18 @@ bool same_member(const MethodOptions& a, const MethodOptions& b) {
 }  // namespace
 
 int default_threads() {
-  const unsigned cores = std::thread::hardware_concurrency();
-  return cores == 0 ? 1 : static_cast<int>(cores);
+  // The cores this process may run on (taskset, a Slurm or container cpuset), at most the
+  // machine's; std::thread::hardware_concurrency() alone counts the machine's.
+  unsigned cores = std::thread::hardware_concurrency();
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof allowed, &allowed) == 0) {
+    const int count = CPU_COUNT(&allowed);
+    if (count > 0 && (cores == 0 || static_cast<unsigned>(count) < cores)) {
+      cores = static_cast<unsigned>(count);
+    }
+  }
+  return cores == 0 ? 1 : static_cast<int>(std::min(cores, 64u));
 }
 
 std::vector<PortfolioMember> portfolio_members(const MethodOptions& chosen, int threads) {
@@ -71,65 +89,104 @@ std::vector<PortfolioMember> portfolio_members(const MethodOptions& chosen, int 
   return members;
 }
 
+namespace {
+
+// An answer ends the race on the virtual clock: a plan (valid on the full task), a proof that the
+// full task is unsolvable, or an error. A pruned method's "unsolvable" without its fallback is no
+// proof (its last step searched a subset), so it is no answer.
+bool proves_unsolvable(const MethodResult& result) {
+  if (result.status != SearchStatus::kUnsolvable || result.steps.empty()) return false;
+  const StepReport& last = result.steps.back();
+  return last.objects >= result.objects_total && last.step != StepKind::kRelax;
+}
+
+}  // namespace
+
 PortfolioResult run_portfolio(const LiftedTask& task,
                               const std::vector<PortfolioMember>& members) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
+  auto since_start = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   PortfolioResult out;
-  out.members.resize(members.size());
-  if (members.size() == 1) {
-    out.members[0].name = members[0].name;
-    MethodOptions options = members[0].options;
-    if (members[0].prepare) members[0].prepare(options);
-    out.members[0].result = run_method(task, options);
-  } else {
-    std::stop_source stop;
-    std::mutex mutex;
-    std::vector<std::exception_ptr> errors(members.size());
-    std::vector<std::thread> threads;
-    threads.reserve(members.size());
-    for (size_t i = 0; i < members.size(); ++i) {
-      threads.emplace_back([&, i] {
-        MethodOptions options = members[i].options;
-        options.stop = stop.get_token();
-        try {
-          if (members[i].prepare) members[i].prepare(options);
-          MethodResult result = run_method(task, options);
-          std::lock_guard<std::mutex> lock(mutex);
-          out.members[i].stopped = stop.stop_requested() && !result.plan &&
-                                   result.status == SearchStatus::kTimeLimit;
-          out.members[i].result = std::move(result);
-        } catch (...) {
-          errors[i] = std::current_exception();
-        }
-        if (errors[i] || out.members[i].result.plan) stop.request_stop();
-      });
+  const size_t n = members.size();
+  out.members.resize(n);
+  // The virtual clock (flax/work_meter.hpp): the smallest work_key() of an answer so far.
+  std::atomic<uint64_t> bound{std::numeric_limits<uint64_t>::max()};
+  std::vector<std::unique_ptr<WorkMeter>> meters;
+  for (size_t i = 0; i < n; ++i) {
+    auto meter = std::make_unique<WorkMeter>();
+    meter->member = i;
+    if (n > 1) {
+      meter->bound = &bound;
+      meter->stop = std::stop_source();
     }
-    for (std::thread& thread : threads) thread.join();
-    for (const std::exception_ptr& error : errors) {
-      if (error) std::rethrow_exception(error);
-    }
-    for (size_t i = 0; i < members.size(); ++i) out.members[i].name = members[i].name;
+    meters.push_back(std::move(meter));
   }
-  // The tie rule: the lowest index among the members that returned a plan.
-  for (size_t i = 0; i < out.members.size(); ++i) {
-    if (out.members[i].result.plan) {
-      out.winner = i;
-      break;
-    }
-  }
-  if (out.winner) {
-    out.result = out.members[*out.winner].result;
-  } else {
-    out.result = out.members[0].result;
-    for (const PortfolioMemberResult& member : out.members) {
-      if (member.result.status == SearchStatus::kUnsolvable) {
-        out.result = member.result;
-        break;
+  std::vector<std::exception_ptr> errors(n);
+  std::vector<std::optional<uint64_t>> answered_at(n);  // the work_key() of each answer
+  std::mutex mutex;
+  auto run_member = [&](size_t i) {
+    WorkMeter& meter = *meters[i];
+    MethodOptions options = members[i].options;
+    if (n > 1) options.stop = meter.stop.get_token();
+    MethodResult result;
+    std::exception_ptr error;
+    {
+      ScopedWorkMeter scoped(&meter);
+      try {
+        if (members[i].prepare) members[i].prepare(options);
+        result = run_method(task, options);
+      } catch (...) {
+        error = std::current_exception();
       }
     }
+    const uint64_t work = meter.count.load(std::memory_order_relaxed);
+    const bool answer = error || result.plan || proves_unsolvable(result);
+    std::lock_guard<std::mutex> lock(mutex);
+    PortfolioMemberResult& slot = out.members[i];
+    slot.name = members[i].name;
+    slot.work = work;
+    slot.finished_at = since_start();
+    slot.stopped = !answer && meter.stop.stop_possible() && meter.stop.stop_requested();
+    slot.result = std::move(result);
+    errors[i] = error;
+    if (!answer) return;
+    const uint64_t key = work_key(work, i);
+    answered_at[i] = key;
+    if (key < bound.load(std::memory_order_acquire)) bound.store(key, std::memory_order_release);
+    // The members already past the answer cannot win: they stop now, whatever they are doing;
+    // the others run on until their own count passes it (WorkMeter::add) or they end.
+    for (size_t j = 0; j < n; ++j) {
+      if (j == i) continue;
+      if (work_key(meters[j]->count.load(std::memory_order_relaxed), j) >
+          bound.load(std::memory_order_acquire)) {
+        meters[j]->stop.request_stop();
+      }
+    }
+  };
+  if (n == 1) {
+    run_member(0);
+  } else {
+    std::vector<std::thread> threads;
+    threads.reserve(n);
+    for (size_t i = 0; i < n; ++i) threads.emplace_back(run_member, i);
+    for (std::thread& thread : threads) thread.join();
   }
-  out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  // The winner: the answer with the smallest (work, member index); the same on every run.
+  std::optional<size_t> first;
+  for (size_t i = 0; i < n; ++i) {
+    if (answered_at[i] && (!first || *answered_at[i] < *answered_at[*first])) first = i;
+  }
+  if (first && errors[*first]) std::rethrow_exception(errors[*first]);
+  if (first && out.members[*first].result.plan) {
+    out.winner = first;
+    out.result = out.members[*first].result;
+  } else if (first) {
+    out.result = out.members[*first].result;  // the proof that the full task is unsolvable
+  } else {
+    out.result = out.members[0].result;
+  }
+  out.seconds = since_start();
   return out;
 }
 

@@ -324,7 +324,8 @@ void to_json(json& j, const RunRecord& record) {
     json members = json::array();
     for (const PortfolioMemberRecord& m : record.portfolio->members) {
       members.push_back({{"name", m.name}, {"status", m.status}, {"seconds", m.seconds},
-                         {"steps", m.steps}, {"stopped", m.stopped}, {"plan_cost", m.plan_cost}});
+                         {"steps", m.steps}, {"stopped", m.stopped}, {"plan_cost", m.plan_cost},
+                         {"work", m.work}, {"finished_at", m.finished_at}});
     }
     j["portfolio"] = {{"threads", record.portfolio->threads},
                       {"winner", or_null(record.portfolio->winner)},
@@ -404,6 +405,8 @@ RunRecord run_record_from_json(const json& j, const std::string& where) {
         member.steps = m.integer("steps").value_or(0);
         member.stopped = m.boolean("stopped").value_or(false);
         member.plan_cost = m.integer("plan_cost").value_or(0);
+        member.work = m.integer("work").value_or(0);
+        member.finished_at = m.number("finished_at").value_or(0);
         out.members.push_back(std::move(member));
       }
     }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "flax/search.hpp"
+#include "flax/work_meter.hpp"
 #include "search/projection.hpp"
 
 namespace flax {
@@ -64,7 +65,7 @@ Reach explore(const GroundTask& task, const std::vector<int32_t>& pattern,
   std::vector<int32_t> always;
   std::vector<AbstractOperator> ops;
   for (int32_t o = 0; o < task.num_operators(); ++o) {
-    if ((o & 4095) == 4095 && deadline.expired()) return Reach::kInterrupted;
+    if ((o & 4095) == 4095 && (count_work(4096), deadline.expired())) return Reach::kInterrupted;
     const GroundOperator& op = task.operators[o];
     AbstractOperator a;
     for (const FactPair& e : op.effects) {
@@ -111,7 +112,7 @@ Reach explore(const GroundTask& task, const std::vector<int32_t>& pattern,
   decode(init);
   if (is_goal()) return Reach::kGoal;
   for (size_t head = 0; head < queue.size(); ++head) {
-    if ((head & 1023) == 1023 && deadline.expired()) return Reach::kInterrupted;
+    if ((head & 1023) == 1023 && (count_work(1024), deadline.expired())) return Reach::kInterrupted;
     const int64_t s = queue[head];
     decode(s);
     auto try_op = [&](int32_t id) -> bool {

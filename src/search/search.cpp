@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "flax/errors.hpp"
+#include "flax/work_meter.hpp"
 #include "search/engines.hpp"
 #include "search/heuristic.hpp"
 #include "search/search_space.hpp"
@@ -127,6 +128,10 @@ const std::vector<std::pair<std::string, Engine>>& engines() {
 
 }  // namespace
 
+uint64_t expansion_work_units_for(const GroundTask& task) {
+  return 16 + static_cast<uint64_t>(task.num_operators()) / 32;
+}
+
 SearchResult run_search(const GroundTask& task, const SearchOptions& options) {
   const auto& table = engines();
   auto it = std::find_if(table.begin(), table.end(),
@@ -148,6 +153,9 @@ SearchResult run_search(const GroundTask& task, const SearchOptions& options) {
     return result;
   };
   if (limits.deadline.expired()) return out_of_time();
+  // The portfolio's virtual clock (flax/work_meter.hpp): an evaluation walks the relaxed task,
+  // so an expansion counts more work on a larger task.
+  ScopedExpansionUnits units(expansion_work_units_for(task));
   try {
     return it->second(task, limits);
   } catch (const search::SetupTimeUp&) {

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "flax/expansion_hook.hpp"
+#include "flax/work_meter.hpp"
 
 namespace flax::search {
 
@@ -96,6 +97,7 @@ namespace flax::search {
 
 std::optional<SearchStatus> LimitChecker::check(int64_t expansions) {
   if (expansion_hook) (*expansion_hook)();
+  count_work(expansion_work_units());  // the portfolio's virtual clock (flax/work_meter.hpp)
   if (limits_.node_limit > 0 && expansions > limits_.node_limit) return SearchStatus::kNodeLimit;
   if (limits_.deadline.expired()) return SearchStatus::kTimeLimit;
   if (limits_.memory_limit_mb > 0 && (calls_++ & 255) == 0) {

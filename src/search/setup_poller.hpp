@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "flax/deadline.hpp"
+#include "flax/work_meter.hpp"
 
 namespace flax::search {
 
@@ -18,7 +19,10 @@ class SetupPoller {
   explicit SetupPoller(const Deadline& deadline, int shift = 12)
       : deadline_(deadline), mask_((uint64_t{1} << shift) - 1) {}
   void operator()() {
-    if ((++count_ & mask_) == 0) check();
+    if ((++count_ & mask_) == 0) {
+      count_work(mask_ + 1);  // the portfolio's virtual clock (flax/work_meter.hpp)
+      check();
+    }
   }
   // Reads the clock now.
   void check() const {

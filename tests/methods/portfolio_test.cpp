@@ -15,6 +15,7 @@
 #include "flax/pddl.hpp"
 #include "flax/portfolio.hpp"
 #include "flax/solve.hpp"
+#include "flax/work_meter.hpp"
 
 namespace flax {
 namespace {
@@ -121,9 +122,11 @@ TEST(Portfolio, AMemberErrorStopsTheOthersAndIsRethrown) {
   EXPECT_LT(seconds_since(start), 100.0);
 }
 
-// A member's prepare hook runs on its own thread: while member 0 is still in its hook (it waits
-// there until the portfolio's stop), member 1 runs and wins. Were the hooks run before the
-// members start, member 0's would never see the stop and the test would fail on its bound.
+// A member's prepare hook runs on its own thread: while member 0 is still in its hook (it counts
+// work there, 1,000 units a millisecond, far below an engine's rate, until its stop comes),
+// member 1 runs and wins. Were the
+// hooks run before the members start, no member would answer while member 0 waits, its count
+// would never pass an answer, and the test would fail on its bound.
 TEST(Portfolio, APrepareHookDelaysOnlyItsOwnMember) {
   const LiftedTask task = reference_task("10x10_easy", 1);
   MethodOptions pure;
@@ -135,6 +138,7 @@ TEST(Portfolio, APrepareHookDelaysOnlyItsOwnMember) {
     const auto start = std::chrono::steady_clock::now();
     while (!options.stop.stop_requested() && seconds_since(start) < 100.0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      count_work(1000);
     }
     saw_stop = options.stop.stop_requested();
   };
@@ -146,6 +150,55 @@ TEST(Portfolio, APrepareHookDelaysOnlyItsOwnMember) {
   ASSERT_TRUE(result.result.plan.has_value());
   EXPECT_TRUE(validate(task, *result.result.plan).valid);
   EXPECT_TRUE(result.members[0].stopped);
+  // Behind the winner's count when it answered, member 0 ran on until its own count passed it
+  // (then stopped at once: within one step of 1,000 units and what its stopped call counts), so it
+  // returned after the winner.
+  EXPECT_GT(result.members[0].work, result.members[1].work);
+  EXPECT_LT(result.members[0].work, result.members[1].work + 5000);
+  EXPECT_GT(result.members[0].finished_at, result.members[1].finished_at);
+}
+
+// The virtual clock makes the winner independent of timing. Two pure members (lama-first and
+// gbfs-ff) both solve a 10x10 task within milliseconds of each other. Run as they are, then with
+// the winner held back 300 ms before it starts (its prepare hook sleeps, counting no work), then
+// with the loser held back: the winner, its plan and its work count are the same every time. In
+// the run where the winner is held back, the loser returns its own plan first in wall time, so the
+// first-finisher rule would have picked it.
+TEST(Portfolio, TheWinnerDoesNotDependOnTiming) {
+  const LiftedTask task = reference_task("10x10_easy", 1);
+  MethodOptions lama;
+  lama.method = Method::kPure;
+  lama.engine = "lama-first";
+  lama.time_limit = 300;
+  MethodOptions gbfs = lama;
+  gbfs.engine = "gbfs-ff";
+  auto delayed = [](PortfolioMember member, int milliseconds) {
+    member.prepare = [milliseconds](MethodOptions&) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(milliseconds));
+    };
+    return member;
+  };
+  const PortfolioMember a{"lama", lama}, b{"gbfs", gbfs};
+  const PortfolioResult plain = run_portfolio(task, {a, b});
+  ASSERT_TRUE(plain.winner.has_value());
+  ASSERT_TRUE(plain.result.plan.has_value());
+  const size_t winner = *plain.winner, loser = 1 - winner;
+  for (int run = 0; run < 2; ++run) {
+    for (size_t held : {winner, loser}) {
+      const PortfolioResult again = run_portfolio(
+          task, {held == 0 ? delayed(a, 300) : a, held == 1 ? delayed(b, 300) : b});
+      ASSERT_EQ(again.winner, plain.winner) << "held back: member " << held;
+      ASSERT_TRUE(again.result.plan.has_value());
+      EXPECT_EQ(*again.result.plan, *plain.result.plan);
+      EXPECT_EQ(again.members[winner].work, plain.members[winner].work);
+      if (held == winner) {
+        // The loser was not stopped: it found its plan, before the winner in wall time.
+        ASSERT_TRUE(again.members[loser].result.plan.has_value());
+        EXPECT_LT(again.members[loser].finished_at, again.members[winner].finished_at);
+        EXPECT_GT(again.members[loser].work, again.members[winner].work);
+      }
+    }
+  }
 }
 
 // What a hook sets is what its member runs with, and what it throws is the call's error, with one
