@@ -85,8 +85,9 @@ struct SearchResult {
 SearchResult run_search(const GroundTask& task, const SearchOptions& options);
 
 // The units one expansion counts on the portfolio's virtual clock (flax/work_meter.hpp) while
-// run_search() searches `task`: grows with its operators, since an evaluation walks them.
-uint64_t expansion_work_units_for(const GroundTask& task);
+// run_search() searches `task` with `engine`: grows with its operators, since an evaluation walks
+// them (src/search/search.cpp has the figures behind it).
+uint64_t expansion_work_units_for(const GroundTask& task, const std::string& engine);
 
 // A cheap proof that `task` has no plan (docs/methods.md, "No wasted slices"). For each goal
 // variable in turn (skipping those already in an earlier pattern), the projection onto it and

@@ -24,7 +24,7 @@ using Json = nlohmann::ordered_json;
 constexpr const char* kFormatName = "flax-importance-model";
 constexpr int kFormatVersion = 1;
 // Virtual-clock units (flax/work_meter.hpp) per node and edge of a scored graph.
-constexpr uint64_t kGnnWorkPerElement = 64;
+constexpr uint64_t kGnnWorkPerElement = 4;
 
 std::string lower(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),

@@ -128,8 +128,14 @@ const std::vector<std::pair<std::string, Engine>>& engines() {
 
 }  // namespace
 
-uint64_t expansion_work_units_for(const GroundTask& task) {
-  return 16 + static_cast<uint64_t>(task.num_operators()) / 32;
+uint64_t expansion_work_units_for(const GroundTask& task, const std::string& engine) {
+  // One unit is about one step of grounding (200 ns here). Measured on MazeNamo 10x10-15x15
+  // (11,000-214,000 operators): bfws expands in about 5 us + 0.27 ns per operator (its novelty
+  // test prunes most evaluations), the engines that evaluate every successor with a relaxed
+  // heuristic (lama-first, gbfs-ff, A*) in about 20 ns per operator.
+  const auto operators = static_cast<uint64_t>(task.num_operators());
+  if (engine == "bfws") return 25 + operators / 740;
+  return 25 + operators / 10;
 }
 
 SearchResult run_search(const GroundTask& task, const SearchOptions& options) {
@@ -155,7 +161,7 @@ SearchResult run_search(const GroundTask& task, const SearchOptions& options) {
   if (limits.deadline.expired()) return out_of_time();
   // The portfolio's virtual clock (flax/work_meter.hpp): an evaluation walks the relaxed task,
   // so an expansion counts more work on a larger task.
-  ScopedExpansionUnits units(expansion_work_units_for(task));
+  ScopedExpansionUnits units(expansion_work_units_for(task, options.engine));
   try {
     return it->second(task, limits);
   } catch (const search::SetupTimeUp&) {

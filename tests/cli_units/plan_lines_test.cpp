@@ -1,7 +1,13 @@
 // `flax plan`'s header and result lines on stderr, `-` for standard input, --memory-limit.
 #include <gtest/gtest.h>
+#include <sched.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <atomic>
+#include <optional>
+#include <thread>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,6 +43,18 @@ std::vector<std::string> lines(const std::string& text) {
 }
 
 using PlanLines = CliTest;
+
+// What `flax plan --threads`'s default must be here: the cores this process may run on (the
+// machine's, or fewer under an affinity mask), which `flax` inherits.
+int expected_default_threads() {
+  unsigned cores = std::thread::hardware_concurrency();
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof allowed, &allowed) == 0 && CPU_COUNT(&allowed) > 0) {
+    cores = cores == 0 ? CPU_COUNT(&allowed) : std::min<unsigned>(cores, CPU_COUNT(&allowed));
+  }
+  return std::clamp(static_cast<int>(cores), 1, 64);
+}
 
 TEST_F(PlanLines, HeaderNamesMethodModelRulesAndResultNamesTheStep) {
   const Result run = flax("plan " + quote(kDomain) + " " + quote(kTask) + " --stats-json " +
@@ -85,11 +103,71 @@ TEST_F(PlanLines, SaysWhenItFallsBackToPure) {
             "flax plan: method pure (the full task: domain 'corridor' has no model "
             "(data/models/corridor.json) and no relaxation rules and no complementary rules, so "
             "not flax); model none; rules none; search bfws; time limit none; memory "
-            "limit none; threads 1");
+            "limit none; threads " + std::to_string(expected_default_threads()));
   EXPECT_EQ(err.back().rfind("flax plan: solved after ", 0), 0u) << err.back();
   EXPECT_NE(err.back().find("found by step 1 of 1 (full) with 4 of 4 objects kept"),
             std::string::npos)
       << err.back();
+}
+
+// `--threads` defaults to the cores (a portfolio where there are several), `--threads 1` is the
+// method alone, and an affinity mask of one core gives one thread.
+TEST_F(PlanLines, ThreadsDefaultToTheCoresTheProcessMayUse) {
+  const int cores = expected_default_threads();
+  const std::string task = quote(kDomain) + " " + quote(kTask) + " --method pure";
+  const Result plain = flax("plan " + task + " --stats-json " + quote(path("s.json")));
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_NE(lines(plain.err).front().find("; threads " + std::to_string(cores)), std::string::npos)
+      << plain.err;
+  const nlohmann::json stats = nlohmann::json::parse(slurp(path("s.json")));
+  EXPECT_EQ(stats.contains("portfolio"), cores > 1) << stats.dump();
+  const Result one = flax("plan " + task + " --threads 1");
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_NE(lines(one.err).front().find("; threads 1"), std::string::npos) << one.err;
+  if (std::system("taskset -c 0 true >/dev/null 2>&1") == 0) {
+    const std::string command = "taskset -c 0 " + quote(FLAX_BINARY) + " plan " + task +
+                                " >/dev/null 2>" + quote(path("pinned.err"));
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    const std::string pinned = slurp(path("pinned.err"));
+    EXPECT_NE(lines(pinned).front().find("; threads 1"), std::string::npos) << pinned;
+  }
+}
+
+// A portfolio's output is the same on every run (the virtual clock, docs/methods.md): the plan,
+// the winner and its work count, with the machine loaded by a busy loop in half the runs.
+TEST_F(PlanLines, APortfolioGivesTheSameOutputOnEveryRun) {
+  const std::string args = "plan " + quote(kDomain) + " " + quote(kTask) +
+                           " --threads 3 --quiet --stats-json " +
+                           quote(path("s.json"));
+  std::string first_plan, first_winner;
+  int64_t first_work = -1;
+  for (int run_index = 0; run_index < 4; ++run_index) {
+    std::optional<std::thread> busy;
+    std::atomic<bool> done{false};
+    if (run_index % 2 == 1) {
+      busy.emplace([&done] {
+        volatile uint64_t x = 0;
+        while (!done.load()) x = x + 1;
+      });
+    }
+    const Result r = flax(args);
+    done = true;
+    if (busy) busy->join();
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json stats = nlohmann::json::parse(slurp(path("s.json")));
+    const std::string winner = stats["portfolio"]["winner"].get<std::string>();
+    int64_t work = -1;
+    for (const auto& member : stats["portfolio"]["members"]) {
+      if (member["name"] == winner) work = member["work"].get<int64_t>();
+    }
+    if (run_index == 0) {
+      first_plan = r.out, first_winner = winner, first_work = work;
+      continue;
+    }
+    EXPECT_EQ(r.out, first_plan) << "run " << run_index;
+    EXPECT_EQ(winner, first_winner) << "run " << run_index;
+    EXPECT_EQ(work, first_work) << "run " << run_index;
+  }
 }
 
 TEST_F(PlanLines, QuietRunOnTheTimeLimitStillPrintsItsResultLine) {
