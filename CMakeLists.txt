@@ -143,7 +143,7 @@ endfunction()
 # Bottom to top; a room may use only rooms declared above it in this list. base: the primitives
 # several rooms share (state packing, bucket queue, id hash table, parallel-for).
 flax_room(base INTERNAL LINKS Threads::Threads)
-flax_room(pddl LINKS fmt::fmt HEADERS lifted_task.hpp errors.hpp names.hpp deadline.hpp)
+flax_room(pddl LINKS fmt::fmt HEADERS lifted_task.hpp errors.hpp names.hpp deadline.hpp work_meter.hpp)
 # jsonio: reading JSON other programs wrote, with Flax's errors (file:line:column, JSON paths).
 flax_room(jsonio INTERNAL USES pddl LINKS nlohmann_json::nlohmann_json)
 flax_room(ground USES pddl base HEADERS ground_task.hpp ground_restrict.hpp)

@@ -214,6 +214,8 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.grounding.focus_penalty = options.focus_penalty;
   const int threads = options.threads > 0 ? options.threads : default_threads();
   std::vector<PortfolioMember> members = portfolio_members(method_options, threads);
+  // The budget guard's live A* counters: for a call that runs the method alone.
+  live_search_counters().enabled.store(members.size() == 1);
   const auto load_inputs = load_inputs_hook(inputs, *task.domain);
   for (PortfolioMember& member : members) {
     if (member.options.method != Method::kPure) member.prepare = load_inputs;
@@ -563,7 +565,6 @@ int run_plan(const PlanOptions& options) {
         guard.reset();
       }
     }
-    live_search_counters().enabled.store((options.threads > 0 ? options.threads : default_threads()) == 1);
     cap_address_space(options.memory_limit_mb);
     try {
       outcome = plan_with_method(*task, options, inputs, deadline, &log);

@@ -36,7 +36,7 @@ TEST_F(DomainsCli, PlanPicksFlaxWithEachDomainsModelAndRulesAndValidates) {
   const std::string task = first_task(soko + "/easy") + ".pddl";
   const Result plan =
       flax("plan " + quote(source("data/domains/sokomindplus.pddl")) + " " + quote(task) +
-           " --time-limit 60 --plan-file " + quote(path("soko.plan")));
+           " --time-limit 60 --threads 1 --plan-file " + quote(path("soko.plan")));
   ASSERT_EQ(plan.code, 0) << plan.err;
   EXPECT_NE(
       plan.err.find("flax plan: method flax (the full task alongside from step 1: the "
@@ -76,14 +76,15 @@ TEST_F(DomainsCli, PlanRunsTheFullTaskAlongsideOnSokomindPlusOnlyByDefault) {
   const std::string domain = quote(source("data/domains/sokomindplus.pddl"));
   const std::string task = quote(first_task(soko + "/easy") + ".pddl");
   const std::string note = "(the full task alongside";
-  const Result by_default = flax("plan " + domain + " " + task + " --time-limit 60");
+  // The method alone (--threads 1): in a portfolio the pure member is the full task already.
+  const Result by_default = flax("plan " + domain + " " + task + " --time-limit 60 --threads 1");
   EXPECT_TRUE(by_default.code == 0 || by_default.code == 23) << by_default.err;
   EXPECT_NE(by_default.err.find("method flax " + note + " from step 1: the domain's default); "
                                 "model"),
             std::string::npos)
       << by_default.err;
   const Result last_step =
-      flax("plan " + domain + " " + task + " --time-limit 60 --full-task alongside");
+      flax("plan " + domain + " " + task + " --time-limit 60 --threads 1 --full-task alongside");
   EXPECT_TRUE(last_step.code == 0 || last_step.code == 23) << last_step.err;
   EXPECT_NE(last_step.err.find("method flax " + note + " the last pruned step); model"),
             std::string::npos)
@@ -114,7 +115,7 @@ TEST_F(DomainsCli, PlanRunsTheFullTaskAlongsideOnSokomindPlusOnlyByDefault) {
       << mazenamo.err;
   EXPECT_EQ(mazenamo.err.find(note), std::string::npos) << mazenamo.err;
   const Result asked =
-      flax("plan " + maze_domain + " " + maze + " --time-limit 60 --full-task alongside");
+      flax("plan " + maze_domain + " " + maze + " --time-limit 60 --threads 1 --full-task alongside");
   ASSERT_EQ(asked.code, 0) << asked.err;
   EXPECT_NE(asked.err.find("method flax " + note + " the last pruned step); model"),
             std::string::npos)

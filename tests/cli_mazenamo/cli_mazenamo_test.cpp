@@ -413,7 +413,7 @@ TEST_F(FlaxMazenamo, PlayerShowsTheObjectSetsOfEveryStepInChromium) {
     GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh installs it)";
   }
   const std::string domain = std::string(FLAX_SOURCE_DIR) + "/data/domains/mazenamo.pddl";
-  ASSERT_EQ(flax("plan " + quote(domain) + " " + quote(kTask) + " --method flax --probe-nodes 0 "
+  ASSERT_EQ(flax("plan " + quote(domain) + " " + quote(kTask) + " --method flax --probe-nodes 0 --threads 1 "
                  "--quiet --stats-json " + quote(path("s.json")) + " --plan-file " +
                  quote(path("p.plan"))),
             0)
