@@ -134,9 +134,10 @@ uint64_t expansion_work_units_for(const GroundTask& task, const std::string& eng
   // test prunes most evaluations), the engines that evaluate every successor with a relaxed
   // heuristic (lama-first, gbfs-ff, A*) in about 20 ns per operator.
   const auto operators = static_cast<uint64_t>(task.num_operators());
-  // Blind search (the exhaustive check's) pays no heuristic: about 2 us an expansion.
+  // Blind search (the exhaustive check's) pays no heuristic but generates every successor:
+  // about 17 us an expansion on a 30,000-operator subtask.
   if (engine == "bfws") return 25 + operators / 740;
-  if (engine == "astar-blind") return 10;
+  if (engine == "astar-blind") return 25 + operators / 500;
   return 25 + operators / 10;
 }
 
