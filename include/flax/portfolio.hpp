@@ -7,7 +7,9 @@
 // engine is gbfs-ff; none when the chosen engine is optimal, astar-*); then, for a learned method, the same method with a second importance
 // schedule (threshold 0.5, decay 0.7: larger sets sooner). N members at most, and never two
 // alike, so N above the number of distinct members runs that many. With a pure member, no
-// member probes (MethodOptions::probe_nodes = 0): the pure member is the probe.
+// member probes (MethodOptions::probe_nodes = 0): the pure member is the probe. With several
+// members, the exhaustive check keeps only its node and state caps (ExhaustiveCheck::share and
+// projection_share 1: no wall-clock share, so that each member's work count is deterministic).
 //
 // Contract:
 // - Every member is its prepare hook, if any, then run_method() (flax/methods.hpp) with a stop

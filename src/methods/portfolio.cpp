@@ -86,6 +86,17 @@ std::vector<PortfolioMember> portfolio_members(const MethodOptions& chosen, int 
       member.options.full_task_alongside = false;
     }
   }
+  // The virtual clock needs each member's work to be the same on every run. The exhaustive
+  // check's blind search and its projection proof stop at a share of the attempt's time left (a
+  // wall-clock cap that binds on ordinary tasks, so the work a member counts, and with it the
+  // winner, varied between runs: 6 of 219 MazeNamo tasks); in a portfolio they keep only their
+  // node and state caps and the attempt's own deadline.
+  if (members.size() > 1) {
+    for (PortfolioMember& member : members) {
+      member.options.exhaustive_check.share = 1.0;
+      member.options.exhaustive_check.projection_share = 1.0;
+    }
+  }
   return members;
 }
 

@@ -59,6 +59,14 @@ TEST(Portfolio, MembersAreDistinctAndStartWithTheChosenMethod) {
   EXPECT_EQ(two[1].name, std::string("pure/") + kDefaultEngine);
   EXPECT_EQ(portfolio_members(flax_options, 1).size(), 1u);
   EXPECT_EQ(portfolio_members(flax_options, 64).size(), 4u);
+  // In a portfolio the exhaustive check keeps only its node caps (no wall-clock share, which
+  // would make a member's work count vary between runs); alone it keeps its shares.
+  for (const PortfolioMember& member : two) {
+    EXPECT_EQ(member.options.exhaustive_check.share, 1.0) << member.name;
+    EXPECT_EQ(member.options.exhaustive_check.projection_share, 1.0) << member.name;
+  }
+  EXPECT_EQ(portfolio_members(flax_options, 1)[0].options.exhaustive_check.share,
+            flax_options.exhaustive_check.share);
   MethodOptions pure;
   pure.method = Method::kPure;
   std::vector<PortfolioMember> pures = portfolio_members(pure, 8);
