@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "flax/errors.hpp"
+#include "flax/work_meter.hpp"
 #include "search/engines.hpp"
 #include "search/heuristic.hpp"
 #include "search/search_space.hpp"
@@ -127,6 +128,19 @@ const std::vector<std::pair<std::string, Engine>>& engines() {
 
 }  // namespace
 
+uint64_t expansion_work_units_for(const GroundTask& task, const std::string& engine) {
+  // One unit is about one step of grounding (200 ns here). Measured on MazeNamo 10x10-15x15
+  // (11,000-214,000 operators): bfws expands in about 5 us + 0.27 ns per operator (its novelty
+  // test prunes most evaluations), the engines that evaluate every successor with a relaxed
+  // heuristic (lama-first, gbfs-ff, A*) in about 20 ns per operator.
+  const auto operators = static_cast<uint64_t>(task.num_operators());
+  // Blind search (the exhaustive check's) pays no heuristic but generates every successor:
+  // about 17 us an expansion on a 30,000-operator subtask.
+  if (engine == "bfws") return 25 + operators / 740;
+  if (engine == "astar-blind") return 25 + operators / 500;
+  return 25 + operators / 10;
+}
+
 SearchResult run_search(const GroundTask& task, const SearchOptions& options) {
   const auto& table = engines();
   auto it = std::find_if(table.begin(), table.end(),
@@ -148,6 +162,9 @@ SearchResult run_search(const GroundTask& task, const SearchOptions& options) {
     return result;
   };
   if (limits.deadline.expired()) return out_of_time();
+  // The portfolio's virtual clock (flax/work_meter.hpp): an evaluation walks the relaxed task,
+  // so an expansion counts more work on a larger task.
+  ScopedExpansionUnits units(expansion_work_units_for(task, options.engine));
   try {
     return it->second(task, limits);
   } catch (const search::SetupTimeUp&) {
