@@ -56,6 +56,8 @@ struct StepReport;
 
 // MethodOptions::probe_nodes's default, for front ends that hold their own copy of the option.
 inline constexpr int64_t kDefaultProbeNodes = 3000;
+// MethodOptions::cut_step1_fraction's default, likewise.
+inline constexpr double kDefaultCutStep1Fraction = 1.0 / 12.0;
 
 struct MethodOptions {
   Method method = Method::kFlax;
@@ -69,6 +71,17 @@ struct MethodOptions {
   // Step boundaries as fractions of B (the reference's B/6 and B/2).
   double step1_fraction = 1.0 / 6.0;
   double step2_fraction = 0.5;
+  // flax only (the paper's baselines stay as published), a shorter step 1 on large tasks (issue 19; docs/grounding.md, "A
+  // shorter step 1"): step 1 ends at cut_step1_fraction of B instead of step1_fraction on a task
+  // of more than large_task_objects objects, and on any task once one of PLOI's attempts was cut
+  // (its exploration passed auto's threshold: GroundingPolicy::cut_deadline bounds the search of
+  // that attempt's cut rounds). At 30x30-50x50 MazeNamo a PLOI step that had not solved by 5 s
+  // almost never did by 10 s, and the complement then solved in about a second. A fraction not
+  // below step1_fraction (or <= 0) keeps step1_fraction everywhere; large_task_objects = 0 keeps
+  // only the cut trigger. Tasks grounded whole with at most large_task_objects objects (every
+  // 10x10-20x20 MazeNamo task) are unchanged.
+  double cut_step1_fraction = kDefaultCutStep1Fraction;
+  int large_task_objects = 1000;
   // With `fallback`, the last step on a pruned set (step 3, ploi+relax's enhanced set,
   // ploi+comp's complement) ends at this fraction of B and the full task gets the rest: a pruned
   // set that is unsolvable but too big to prove so would otherwise take the whole rest of the

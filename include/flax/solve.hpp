@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "flax/deadline.hpp"
 #include "flax/ground_task.hpp"
 #include "flax/lifted_task.hpp"
 #include "flax/plan.hpp"
@@ -136,6 +137,13 @@ struct GroundingPolicy {
   std::vector<std::string> focus_objects = {};
   FocusMode focus = FocusMode::kAlways;
   int64_t focus_penalty = 1;
+  // A cut round ends by this deadline too (besides SearchOptions::deadline, whichever is
+  // sooner): its search, and the grounding of the rounds after a cut one. With cut_deadline_now
+  // and known_too_big (the caller knows the task passes auto's threshold), round 1's grounding
+  // ends by it as well. Default: never. (flax's shorter step 1: MethodOptions::
+  // cut_step1_fraction.)
+  Deadline cut_deadline{};
+  bool cut_deadline_now = false;
   static constexpr int64_t kBytesPerInstance = 700;
 };
 

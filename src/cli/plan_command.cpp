@@ -63,6 +63,7 @@ struct PlanOptions {
   bool no_fallback = false;
   int64_t probe_nodes = kDefaultProbeNodes;  // flax's probe of the full task; 0: none
   double full_probe_fraction = 0.0;  // the full task before the last pruned step; 0: none
+  double cut_step1_fraction = kDefaultCutStep1Fraction;  // step 1 on large tasks
   // When the full task runs beside the last pruned step: "after" or "alongside"; empty: the
   // domain's default (DomainDefaults::full_task_alongside: alongside for flax on SokomindPlus).
   std::string full_task;
@@ -206,6 +207,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.fallback = !options.no_fallback;
   method_options.probe_nodes = options.probe_nodes;
   method_options.full_probe_fraction = options.full_probe_fraction;
+  method_options.cut_step1_fraction = options.cut_step1_fraction;
   method_options.full_task_alongside = full_task_alongside(options, inputs);
   method_options.full_task_from_step1 = full_task_from_step1(options, inputs);
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
@@ -642,6 +644,11 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--full-probe", options->full_probe_fraction,
                  "with fallback: the full task for this fraction of the budget before a "
                  "method's last pruned step (default 0: none; docs/methods.md)")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--large-step1", options->cut_step1_fraction,
+                 "flax: step 1's end as a fraction of the budget on a task of more "
+                 "than 1,000 objects, or once a PLOI attempt's task was too big to ground whole "
+                 "(default 1/12; 1/6 or more: the paper's B/6 everywhere; docs/grounding.md)")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--full-task", options->full_task,
                  "with fallback, when the full task runs beside a method's pruned steps: after "

@@ -163,7 +163,7 @@ class MethodRun {
         }
         break;
       case Method::kFlax:
-        if (!ploi_phase(boundary(options_.step1_fraction)) && !finished()) {
+        if (!ploi_phase(step1_deadline(), cut_step1()) && !finished()) {
           if (relax_phase(boundary(options_.step2_fraction)) || finished()) break;
           if (rough_plan_failed_ && !options_.fallback) break;
           complement_phase();
@@ -378,6 +378,10 @@ class MethodRun {
         policy.known_too_big = true;
       }
     }
+    if (cut_deadline_) {
+      policy.cut_deadline = *cut_deadline_;
+      policy.cut_deadline_now = !too_big_.empty();
+    }
     if (focus_steps_ && policy.focus_objects.empty()) policy.focus_objects = focus_names();
     return policy;
   }
@@ -478,9 +482,36 @@ class MethodRun {
     return finished();
   }
 
-  // PLOI: goal objects plus scores above a falling threshold, until `deadline`. Returns true when
-  // solved. Leaves the last set in in_set_.
-  bool ploi_phase(const Deadline& deadline) {
+  // Step 1's end once one of its attempts was cut (MethodOptions::cut_step1_fraction): none
+  // when the fraction is not below step1_fraction.
+  std::optional<Deadline> cut_step1() const {
+    double f = options_.cut_step1_fraction;
+    if (!(f > 0) || f >= options_.step1_fraction) return std::nullopt;
+    return boundary(f);
+  }
+
+  // Step 1's end: step1_fraction of B, or cut_step1_fraction on a task of more than
+  // large_task_objects objects.
+  Deadline step1_deadline() const {
+    auto cut = cut_step1();
+    if (cut && options_.large_task_objects > 0 &&
+        task_.num_objects() > options_.large_task_objects) {
+      return *cut;
+    }
+    return boundary(options_.step1_fraction);
+  }
+
+  // PLOI: goal objects plus scores above a falling threshold, until `deadline`, or until
+  // `cut_deadline` once an attempt was cut (its cut rounds' searches end by it too). Returns true
+  // when solved. Leaves the last set in in_set_.
+  bool ploi_phase(const Deadline& deadline, std::optional<Deadline> cut_deadline = std::nullopt) {
+    cut_deadline_ = cut_deadline;
+    const bool solved = ploi_rounds(deadline);
+    cut_deadline_.reset();
+    return solved;
+  }
+
+  bool ploi_rounds(const Deadline& deadline) {
     if (scores_.empty()) {
       scores_ = options_.scorer ? options_.scorer(task_) : options_.model->score(task_);
       if (static_cast<int>(scores_.size()) != task_.num_objects()) {
@@ -493,7 +524,10 @@ class MethodRun {
     for (ObjectId o = 0; o < task_.num_objects(); ++o) {
       if (scores_[o] > threshold_) add(o, fmt::format("score {:.3f}", scores_[o]), &added);
     }
-    while (!deadline.expired()) {
+    auto cut_ended = [this] {
+      return cut_deadline_ && !too_big_.empty() && cut_deadline_->expired();
+    };
+    while (!deadline.expired() && !cut_ended()) {
       if (attempt(StepKind::kPloi, set_ids(), deadline, std::move(added), threshold_)) return true;
       if (done_ || is_budget_status(last_status_) || set_is_full()) return false;
       // Unsolvable, or its plan fails on the full task: lower the threshold until some object
@@ -716,6 +750,7 @@ class MethodRun {
   std::vector<AddedObject> pending_added_;
   std::vector<ObjectId> rough_plan_objects_;  // of the full task
   std::vector<ObjectId> rule_objects_;        // the complementary rules' additions
+  std::optional<Deadline> cut_deadline_;  // step 1's end once an attempt was cut, while it runs
   bool focus_steps_ = false;  // the last steps run: their cut rounds get the focus objects
   int restricted_attempts_ = 0;
   std::unique_ptr<FullGrounding> full_grounding_;

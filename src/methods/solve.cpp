@@ -222,6 +222,11 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
   // what let the round cut it): later rounds skip the capped whole-task attempt.
   bool known_too_big = policy.known_too_big;
   const int64_t max_instances = instance_cap(policy, options);
+  // `deadline`, ended no later than the policy's cut deadline.
+  auto cut_bounded = [&policy](const Deadline& deadline) {
+    return policy.cut_deadline.end() < deadline.end() ? deadline.at(policy.cut_deadline.end())
+                                                      : deadline;
+  };
   // The focused order's flags, per object of `task` (empty: none of the names is in it).
   std::vector<uint8_t> preferred = focus_flags(task, policy);
   bool focused = !preferred.empty() && policy.focus == FocusMode::kAlways;
@@ -234,9 +239,13 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
       partial.preferred_objects = preferred;
       partial.off_focus_penalty = policy.focus_penalty;
     }
+    // Once the task is known to be cut, the policy's cut deadline bounds its rounds too.
+    const Deadline ground_deadline =
+        (known_too_big && (round > 1 || policy.cut_deadline_now)) ? cut_bounded(options.deadline)
+                                                                  : options.deadline;
     GroundingResult grounded;
     try {
-      grounded = ground_partial(task, partial, options.deadline);
+      grounded = ground_partial(task, partial, ground_deadline);
     } catch (const std::bad_alloc&) {
       SolveResult failed = out_of_memory(start);
       failed.search = result.search;
@@ -275,10 +284,12 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
       break;
     }
     SearchOptions round_options = options;
+    if (cut) round_options.deadline = cut_bounded(options.deadline);
     if (cut && !policy.cut_engine.empty()) round_options.engine = policy.cut_engine;
     if (cut && !capped) {
       round_options.deadline =
-          options.deadline.sooner(options.deadline.remaining_seconds() * policy.round_share);
+          round_options.deadline.sooner(round_options.deadline.remaining_seconds() *
+                                        policy.round_share);
     }
     // On a cut task the check's "unsolvable" holds for that round only; the loop goes on.
     SearchResult searched = search_task(grounded.task, round_options, check, result);
@@ -297,7 +308,7 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
       result.detail = fmt::format("no plan within the memory cap of {} action instances{}",
                                   max_instances, focused ? " (focused order)" : "");
     }
-    if (!cut || capped || final_status || options.deadline.expired()) break;
+    if (!cut || capped || final_status || cut_bounded(options.deadline).expired()) break;
   }
   result.seconds = seconds_since(start);
   return result;

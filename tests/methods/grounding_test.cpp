@@ -328,6 +328,44 @@ TEST(PartialSolve, CutEngineSearchesOnlyCutRounds) {
   EXPECT_NE(lama.search.expansions, bfws.search.expansions);
 }
 
+// GroundingPolicy::cut_deadline (issue 19: flax's shorter step 1 once a PLOI attempt is cut)
+// bounds only cut rounds: a task grounded whole ignores it; a cut round's search ends by it (and
+// with cut_deadline_now on a task known too big, round 1's grounding too); a later deadline
+// changes nothing.
+TEST(PartialSolve, CutDeadlineBoundsOnlyCutRounds) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  GroundingPolicy whole = policy(GroundingMode::kAuto);
+  whole.cut_deadline = Deadline::in_seconds(0);
+  whole.cut_deadline_now = true;
+  const SolveResult kept = solve(task, task, within(60), whole);
+  EXPECT_EQ(kept.status, SearchStatus::kSolved);
+  EXPECT_FALSE(kept.grounding.partial);
+
+  GroundingPolicy cut = policy(GroundingMode::kPartial);
+  cut.cut_deadline = Deadline::in_seconds(0);
+  const SolveResult ended = solve(task, task, within(60), cut);
+  EXPECT_EQ(ended.status, SearchStatus::kTimeLimit);
+  EXPECT_TRUE(ended.grounded);  // round 1 was grounded (by the attempt's own deadline)
+  EXPECT_TRUE(ended.grounding.partial);
+  EXPECT_EQ(ended.grounding.rounds, 1);
+  EXPECT_EQ(ended.search.expansions, 0);
+
+  cut.cut_deadline_now = true;  // the caller knows the task is cut: its grounding ends too
+  cut.known_too_big = true;
+  const SolveResult unground = solve(task, task, within(60), cut);
+  EXPECT_EQ(unground.status, SearchStatus::kTimeLimit);
+  EXPECT_FALSE(unground.grounded);
+
+  GroundingPolicy later = policy(GroundingMode::kPartial);
+  later.cut_deadline = Deadline::in_seconds(120);
+  const SolveResult same = solve(task, task, within(60), later);
+  const SolveResult plain = solve(task, task, within(60), policy(GroundingMode::kPartial));
+  ASSERT_EQ(same.status, SearchStatus::kSolved);
+  EXPECT_EQ(same.grounding.rounds, plain.grounding.rounds);
+  EXPECT_EQ(same.grounding.operators, plain.grounding.operators);
+  EXPECT_EQ(same.search.expansions, plain.search.expansions);
+}
+
 TEST(PartialSolve, MethodsUseThePolicy) {
   const LiftedTask task = example("mazenamo_10x10.pddl");
   MethodOptions options;

@@ -584,6 +584,52 @@ TEST(Methods, PaperFaithfulStepBoundaries) {
   EXPECT_LT(result.seconds, 1.2 + 1.0);
 }
 
+// Issue 19: flax's step 1 ends at cut_step1_fraction x B (1/12) on a task of more than
+// large_task_objects objects instead of B/6. 10x10 expert task 0 with the shipped model: PLOI's
+// last attempt is undecided for as long as it is given, so step 1 runs to its end. With the
+// default bound (1,000 objects) this 164-object task keeps B/6 (the relax step starts at 2 s of
+// 12); with the bound at 100 it is "large" and the relax step starts at 1 s. The paper's
+// ploi+relax keeps B/6.
+TEST(Methods, LargeTaskGetsAShorterStep1) {
+  const MethodOptions defaults;
+  EXPECT_DOUBLE_EQ(defaults.cut_step1_fraction, 1.0 / 12.0);
+  EXPECT_EQ(defaults.large_task_objects, 1000);
+  LiftedTask task = expert_task_0();
+  ASSERT_LT(task.num_objects(), 1000);
+  ASSERT_GT(task.num_objects(), 100);
+  const ImportanceModel model = ImportanceModel::load(
+      std::string(FLAX_SOURCE_DIR) + "/data/models/mazenamo.json", "mazenamo");
+  auto relax_start = [&](Method method, int large_task_objects) {
+    MethodOptions options = options_for(method);
+    options.model = &model;
+    options.time_limit = 12.0;
+    options.probe_nodes = 0;
+    options.large_task_objects = large_task_objects;
+    // The relax step's start is all this test needs: stop the call there.
+    std::stop_source stop;
+    options.stop = stop.get_token();
+    options.on_step = [&stop](const StepReport& step) {
+      if (step.step == StepKind::kRelax) stop.request_stop();
+    };
+    const MethodResult result = run_method(task, options);
+    for (const StepReport& step : result.steps) {
+      if (step.step == StepKind::kRelax) return step.started_at;
+      EXPECT_EQ(step.step, StepKind::kPloi);
+    }
+    ADD_FAILURE() << "no relax step";
+    return -1.0;
+  };
+  // Deadline polls are every few hundred expansions: 0.8 s of slack for a loaded machine.
+  const double normal = relax_start(Method::kFlax, 1000);
+  EXPECT_GE(normal, 12.0 / 6);
+  EXPECT_LT(normal, 12.0 / 6 + 0.8);
+  const double shorter = relax_start(Method::kFlax, 100);
+  EXPECT_GE(shorter, 12.0 / 12);
+  EXPECT_LT(shorter, 12.0 / 12 + 0.8);
+  const double paper = relax_start(Method::kPloiRelax, 100);
+  EXPECT_GE(paper, 12.0 / 6);
+}
+
 TEST(Methods, PrunedLastStepLeavesTheFullTaskAReserve) {
   // 10x10 expert task 0 with the shipped model: step 1's last PLOI attempt and step 3's pruned
   // set (about 60 objects) are undecided for as long as they are given (docs/methods.md, "The
