@@ -137,6 +137,14 @@ struct GroundingPolicy {
   std::vector<std::string> focus_objects = {};
   FocusMode focus = FocusMode::kAlways;
   int64_t focus_penalty = 1;
+  // The memory bound of a cut round's search (issue 19; docs/grounding.md, "The search's memory
+  // bound"): the round's search ends with kMemoryLimit once the process's resident memory passes
+  // this many MiB (SearchOptions::memory_limit_mb, where that is not lower already), and the
+  // attempt ends as at the instance cap (GroundingStats::capped set: a method's pruned last step
+  // then hands over to the fallback). At 50x50 MazeNamo BFWS's searches of 5-14M expansions on
+  // focused rounds of 4,600-8,000 operators took runs to 1.1-1.4 GB. 0: none. A task grounded
+  // whole is not bounded.
+  int64_t cut_search_memory_mb = 960;
   // A cut round ends by this deadline too (besides SearchOptions::deadline, whichever is
   // sooner): its search, and the grounding of the rounds after a cut one. With cut_deadline_now
   // and known_too_big (the caller knows the task passes auto's threshold), round 1's grounding

@@ -286,6 +286,11 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
     SearchOptions round_options = options;
     if (cut) round_options.deadline = cut_bounded(options.deadline);
     if (cut && !policy.cut_engine.empty()) round_options.engine = policy.cut_engine;
+    // The cut rounds' memory bound, where the caller's own limit is not lower.
+    const bool memory_bounded =
+        cut && policy.cut_search_memory_mb > 0 &&
+        (options.memory_limit_mb <= 0 || policy.cut_search_memory_mb < options.memory_limit_mb);
+    if (memory_bounded) round_options.memory_limit_mb = policy.cut_search_memory_mb;
     if (cut && !capped) {
       round_options.deadline =
           round_options.deadline.sooner(round_options.deadline.remaining_seconds() *
@@ -301,6 +306,12 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
     }
     const bool final_status = searched.status == SearchStatus::kNodeLimit ||
                               searched.status == SearchStatus::kMemoryLimit;
+    if (memory_bounded && searched.status == SearchStatus::kMemoryLimit) {
+      // The bound, not the memory itself: ends the attempt as the instance cap does.
+      result.grounding.capped = true;
+      result.detail = fmt::format("the search of a cut round reached its memory bound of {} MiB",
+                                  policy.cut_search_memory_mb);
+    }
     if (capped && (searched.status == SearchStatus::kUnsolvable ||
                    searched.status == SearchStatus::kExhausted)) {
       // Not a proof (a sub-task's): the memory cap is what stopped the attempt.

@@ -303,6 +303,74 @@ TEST(PartialSolve, CappedLastStepHandsOverToTheFallback) {
   for (const StepReport& step : paper.steps) EXPECT_NE(step.step, StepKind::kFallback);
 }
 
+// The cut rounds' search memory bound (GroundingPolicy::cut_search_memory_mb): a cut round whose
+// search passes it ends the attempt with the memory limit, marked capped (so a method hands over
+// to the fallback), and the detail names the bound; a task grounded whole is not bounded; 0 is
+// no bound. 1 MiB: the process's resident memory is always above it.
+TEST(PartialSolve, CutRoundSearchMemoryBoundEndsTheAttemptAsTheCap) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  GroundingPolicy bounded = policy(GroundingMode::kPartial);
+  bounded.cut_search_memory_mb = 1;
+  const SolveResult ended = solve(task, task, within(60), bounded);
+  EXPECT_EQ(ended.status, SearchStatus::kMemoryLimit);
+  EXPECT_TRUE(ended.grounding.partial);
+  EXPECT_TRUE(ended.grounding.capped);
+  EXPECT_EQ(ended.grounding.rounds, 1);
+  EXPECT_NE(ended.detail.find("memory bound of 1 MiB"), std::string::npos) << ended.detail;
+
+  GroundingPolicy whole = policy(GroundingMode::kAuto);
+  whole.cut_search_memory_mb = 1;
+  const SolveResult kept = solve(task, task, within(60), whole);
+  EXPECT_EQ(kept.status, SearchStatus::kSolved);
+  EXPECT_FALSE(kept.grounding.partial);
+
+  bounded.cut_search_memory_mb = 0;
+  const SolveResult free = solve(task, task, within(60), bounded);
+  EXPECT_EQ(free.status, SearchStatus::kSolved);
+  EXPECT_TRUE(free.plan_on_full.has_value());
+}
+
+// A pruned last step ended by that bound hands over to the fallback, as at the instance cap.
+TEST(PartialSolve, MemoryBoundedLastStepHandsOverToTheFallback) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  const std::string rules = std::string(FLAX_SOURCE_DIR) + "/data/rules/";
+  const Domain& domain = *mazenamo::builtin_domain();
+  const RelaxationRules relax =
+      RelaxationRules::load(rules + "mazenamo_relaxation_rules_1.json", domain);
+  const ComplementaryRules comp =
+      ComplementaryRules::load(rules + "mazenamo_complementary_rules.json", domain);
+  MethodOptions options;
+  options.method = Method::kFlax;
+  options.time_limit = 30;
+  options.probe_nodes = 0;
+  options.relaxation_rules = &relax;
+  options.complementary_rules = &comp;
+  // As in CappedLastStepHandsOverToTheFallback: three wall cells of the last row left out.
+  options.scorer = [](const LiftedTask& t) {
+    std::vector<double> scores(t.num_objects(), 0.9);
+    for (const char* cell : {"p96", "p97", "p98", "o97", "o98", "o99"}) {
+      if (auto id = t.find_object(cell)) scores[*id] = 0.0;
+    }
+    return scores;
+  };
+  options.grounding.mode = GroundingMode::kPartial;
+  options.grounding.cut_search_memory_mb = 1;  // every cut round's search ends at once
+  const MethodResult result = run_method(task, options);
+  std::string steps;
+  for (const StepReport& step : result.steps) {
+    steps += std::string(to_string(step.step)) + " " + std::to_string(step.objects) + " " +
+             to_string(step.status) + "; ";
+  }
+  SCOPED_TRACE(steps);
+  ASSERT_GE(result.steps.size(), 2u);
+  const StepReport& before = result.steps[result.steps.size() - 2];
+  EXPECT_EQ(before.step, StepKind::kComplement);
+  EXPECT_EQ(before.status, SearchStatus::kMemoryLimit);
+  EXPECT_TRUE(before.grounding.capped);
+  EXPECT_EQ(result.steps.back().step, StepKind::kFallback);
+  EXPECT_EQ(result.steps.back().objects, task.num_objects());
+}
+
 // cut_engine searches the cut rounds only: a task grounded whole never uses it.
 TEST(PartialSolve, CutEngineSearchesOnlyCutRounds) {
   const LiftedTask task = example("mazenamo_10x10.pddl");
