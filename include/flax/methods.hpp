@@ -156,6 +156,13 @@ struct MethodOptions {
   // 1-9 s (one maze needed round 4), which is what made the relax step time out there. A task
   // grounded whole (every 10x10-15x15 task) is searched with `engine` as before.
   std::string rough_plan_cut_engine = "lama-first";
+  // The memory bound of the last steps' cut rounds' searches (complement, enhanced, fallback;
+  // GroundingPolicy::cut_search_memory_mb, unless the policy sets its own), in MiB of the
+  // process's resident memory; 0: none. Issue 19: at 50x50 the runs above 1 GB were those
+  // searches (BFWS, 5-14M expansions). 600, not 1,000: on maze 38 a bound of 800 still peaked
+  // at 1,118 MB (the search's tables grow past the bound before the next check, and the second
+  // engine starts on what the first left).
+  int64_t last_step_search_memory_mb = 600;
 };
 
 // One planning attempt (one solve()), in the order they ran. AddedObject and StepKind are the

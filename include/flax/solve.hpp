@@ -138,13 +138,18 @@ struct GroundingPolicy {
   FocusMode focus = FocusMode::kAlways;
   int64_t focus_penalty = 1;
   // The memory bound of a cut round's search (issue 19; docs/grounding.md, "The search's memory
-  // bound"): the round's search ends with kMemoryLimit once the process's resident memory passes
-  // this many MiB (SearchOptions::memory_limit_mb, where that is not lower already), and the
-  // attempt ends as at the instance cap (GroundingStats::capped set: a method's pruned last step
-  // then hands over to the fallback). At 50x50 MazeNamo BFWS's searches of 5-14M expansions on
-  // focused rounds of 4,600-8,000 operators took runs to 1.1-1.4 GB. 0: none. A task grounded
-  // whole is not bounded.
-  int64_t cut_search_memory_mb = 960;
+  // bound on cut rounds"): the round's search stops once the process's resident memory passes
+  // this many MiB (SearchOptions::memory_limit_mb, where that is not lower already). The same
+  // round is then searched again with memory_bound_engine (when set and not the engine that
+  // stopped), under the same bound, for the time left; if that stops too (or there is none),
+  // the attempt ends with kMemoryLimit as at the instance cap (GroundingStats::capped set: a
+  // method's pruned last step then hands over to the fallback). At 50x50 MazeNamo BFWS's
+  // searches of 5-14M expansions on focused rounds of 4,600-8,000 operators took runs to
+  // 1.1-1.4 GB; lama-first solved one of them (#38) in 480k expansions and 236 MB. 0 (the
+  // default): none; the methods set it for their last steps (MethodOptions::
+  // last_step_search_memory_mb). A task grounded whole is not bounded.
+  int64_t cut_search_memory_mb = 0;
+  std::string memory_bound_engine = "lama-first";
   // A cut round ends by this deadline too (besides SearchOptions::deadline, whichever is
   // sooner): its search, and the grounding of the rounds after a cut one. With cut_deadline_now
   // and known_too_big (the caller knows the task passes auto's threshold), round 1's grounding

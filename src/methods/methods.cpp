@@ -383,6 +383,9 @@ class MethodRun {
       policy.cut_deadline_now = !too_big_.empty();
     }
     if (focus_steps_ && policy.focus_objects.empty()) policy.focus_objects = focus_names();
+    if (focus_steps_ && policy.cut_search_memory_mb <= 0) {
+      policy.cut_search_memory_mb = options_.last_step_search_memory_mb;
+    }
     return policy;
   }
 

@@ -7,6 +7,10 @@
 #include <chrono>
 #include <new>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <fmt/format.h>
 
 #include "flax/errors.hpp"
@@ -211,6 +215,14 @@ std::vector<uint8_t> focus_flags(const LiftedTask& task, const GroundingPolicy& 
   return flags;
 }
 
+// Returns the heap's free pages to the system (glibc), so that a later search bounded by
+// resident memory does not count what an earlier one freed.
+void release_free_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
 SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
                             const SearchOptions& options, const GroundingPolicy& policy,
                             const ExhaustiveCheck& check) {
@@ -298,6 +310,17 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
     }
     // On a cut task the check's "unsolvable" holds for that round only; the loop goes on.
     SearchResult searched = search_task(grounded.task, round_options, check, result);
+    if (memory_bounded && searched.status == SearchStatus::kMemoryLimit &&
+        !policy.memory_bound_engine.empty() && policy.memory_bound_engine != round_options.engine &&
+        !round_options.deadline.expired()) {
+      // The bound stopped this engine: the same round again with the leaner one, after giving
+      // the first search's freed heap back to the system (resident memory is what is bounded).
+      add_search_stats(searched.stats, result.search);
+      release_free_memory();
+      SearchOptions lean = round_options;
+      lean.engine = policy.memory_bound_engine;
+      searched = run_search(grounded.task, lean);
+    }
     add_search_stats(searched.stats, result.search);
     result.status = searched.status;
     if (searched.status == SearchStatus::kSolved) {
@@ -307,7 +330,9 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
     const bool final_status = searched.status == SearchStatus::kNodeLimit ||
                               searched.status == SearchStatus::kMemoryLimit;
     if (memory_bounded && searched.status == SearchStatus::kMemoryLimit) {
-      // The bound, not the memory itself: ends the attempt as the instance cap does.
+      // The bound, not the memory itself: ends the attempt as the instance cap does (and the
+      // freed heap goes back, so that the next attempt starts below the bound).
+      release_free_memory();
       result.grounding.capped = true;
       result.detail = fmt::format("the search of a cut round reached its memory bound of {} MiB",
                                   policy.cut_search_memory_mb);

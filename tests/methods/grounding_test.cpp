@@ -305,8 +305,9 @@ TEST(PartialSolve, CappedLastStepHandsOverToTheFallback) {
 
 // The cut rounds' search memory bound (GroundingPolicy::cut_search_memory_mb): a cut round whose
 // search passes it ends the attempt with the memory limit, marked capped (so a method hands over
-// to the fallback), and the detail names the bound; a task grounded whole is not bounded; 0 is
-// no bound. 1 MiB: the process's resident memory is always above it.
+// to the fallback), and the detail names the bound, after a second search of the round with
+// memory_bound_engine; a task grounded whole is not bounded; 0 is no bound. 1 MiB: the
+// process's resident memory is always above it.
 TEST(PartialSolve, CutRoundSearchMemoryBoundEndsTheAttemptAsTheCap) {
   const LiftedTask task = example("mazenamo_10x10.pddl");
   GroundingPolicy bounded = policy(GroundingMode::kPartial);
@@ -317,6 +318,13 @@ TEST(PartialSolve, CutRoundSearchMemoryBoundEndsTheAttemptAsTheCap) {
   EXPECT_TRUE(ended.grounding.capped);
   EXPECT_EQ(ended.grounding.rounds, 1);
   EXPECT_NE(ended.detail.find("memory bound of 1 MiB"), std::string::npos) << ended.detail;
+  // The round was searched again with memory_bound_engine (the default bfws stopped first): an
+  // unknown engine there is an error, none is no second search.
+  GroundingPolicy retried = bounded;
+  retried.memory_bound_engine = "no-such-engine";
+  EXPECT_THROW(solve(task, task, within(60), retried), FlaxError);
+  retried.memory_bound_engine = "";
+  EXPECT_EQ(solve(task, task, within(60), retried).status, SearchStatus::kMemoryLimit);
 
   GroundingPolicy whole = policy(GroundingMode::kAuto);
   whole.cut_search_memory_mb = 1;
