@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "flax/deadline.hpp"
 #include "flax/ground_task.hpp"
 #include "flax/lifted_task.hpp"
 #include "flax/plan.hpp"
@@ -136,6 +137,26 @@ struct GroundingPolicy {
   std::vector<std::string> focus_objects = {};
   FocusMode focus = FocusMode::kAlways;
   int64_t focus_penalty = 1;
+  // The memory bound of a cut round's search (issue 19; docs/grounding.md, "The search's memory
+  // bound on cut rounds"): the round's search stops once the process's resident memory passes
+  // this many MiB (SearchOptions::memory_limit_mb, where that is not lower already). The same
+  // round is then searched again with memory_bound_engine (when set and not the engine that
+  // stopped), under the same bound, for the time left; if that stops too (or there is none),
+  // the attempt ends with kMemoryLimit as at the instance cap (GroundingStats::capped set: a
+  // method's pruned last step then hands over to the fallback). At 50x50 MazeNamo BFWS's
+  // searches of 5-14M expansions on focused rounds of 4,600-8,000 operators took runs to
+  // 1.1-1.4 GB; lama-first solved one of them (#38) in 480k expansions and 236 MB. 0 (the
+  // default): none; the methods set it for their last steps (MethodOptions::
+  // last_step_search_memory_mb). A task grounded whole is not bounded.
+  int64_t cut_search_memory_mb = 0;
+  std::string memory_bound_engine = "lama-first";
+  // A cut round ends by this deadline too (besides SearchOptions::deadline, whichever is
+  // sooner): its search, and the grounding of the rounds after a cut one. With cut_deadline_now
+  // and known_too_big (the caller knows the task passes auto's threshold), round 1's grounding
+  // ends by it as well. Default: never. (flax's shorter step 1: MethodOptions::
+  // cut_step1_fraction.)
+  Deadline cut_deadline{};
+  bool cut_deadline_now = false;
   static constexpr int64_t kBytesPerInstance = 700;
 };
 

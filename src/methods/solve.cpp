@@ -7,6 +7,10 @@
 #include <chrono>
 #include <new>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <fmt/format.h>
 
 #include "flax/errors.hpp"
@@ -211,6 +215,14 @@ std::vector<uint8_t> focus_flags(const LiftedTask& task, const GroundingPolicy& 
   return flags;
 }
 
+// Returns the heap's free pages to the system (glibc), so that a later search bounded by
+// resident memory does not count what an earlier one freed.
+void release_free_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
 SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
                             const SearchOptions& options, const GroundingPolicy& policy,
                             const ExhaustiveCheck& check) {
@@ -222,6 +234,11 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
   // what let the round cut it): later rounds skip the capped whole-task attempt.
   bool known_too_big = policy.known_too_big;
   const int64_t max_instances = instance_cap(policy, options);
+  // `deadline`, ended no later than the policy's cut deadline.
+  auto cut_bounded = [&policy](const Deadline& deadline) {
+    return policy.cut_deadline.end() < deadline.end() ? deadline.at(policy.cut_deadline.end())
+                                                      : deadline;
+  };
   // The focused order's flags, per object of `task` (empty: none of the names is in it).
   std::vector<uint8_t> preferred = focus_flags(task, policy);
   bool focused = !preferred.empty() && policy.focus == FocusMode::kAlways;
@@ -234,9 +251,13 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
       partial.preferred_objects = preferred;
       partial.off_focus_penalty = policy.focus_penalty;
     }
+    // Once the task is known to be cut, the policy's cut deadline bounds its rounds too.
+    const Deadline ground_deadline =
+        (known_too_big && (round > 1 || policy.cut_deadline_now)) ? cut_bounded(options.deadline)
+                                                                  : options.deadline;
     GroundingResult grounded;
     try {
-      grounded = ground_partial(task, partial, options.deadline);
+      grounded = ground_partial(task, partial, ground_deadline);
     } catch (const std::bad_alloc&) {
       SolveResult failed = out_of_memory(start);
       failed.search = result.search;
@@ -275,13 +296,31 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
       break;
     }
     SearchOptions round_options = options;
+    if (cut) round_options.deadline = cut_bounded(options.deadline);
     if (cut && !policy.cut_engine.empty()) round_options.engine = policy.cut_engine;
+    // The cut rounds' memory bound, where the caller's own limit is not lower.
+    const bool memory_bounded =
+        cut && policy.cut_search_memory_mb > 0 &&
+        (options.memory_limit_mb <= 0 || policy.cut_search_memory_mb < options.memory_limit_mb);
+    if (memory_bounded) round_options.memory_limit_mb = policy.cut_search_memory_mb;
     if (cut && !capped) {
       round_options.deadline =
-          options.deadline.sooner(options.deadline.remaining_seconds() * policy.round_share);
+          round_options.deadline.sooner(round_options.deadline.remaining_seconds() *
+                                        policy.round_share);
     }
     // On a cut task the check's "unsolvable" holds for that round only; the loop goes on.
     SearchResult searched = search_task(grounded.task, round_options, check, result);
+    if (memory_bounded && searched.status == SearchStatus::kMemoryLimit &&
+        !policy.memory_bound_engine.empty() && policy.memory_bound_engine != round_options.engine &&
+        !round_options.deadline.expired()) {
+      // The bound stopped this engine: the same round again with the leaner one, after giving
+      // the first search's freed heap back to the system (resident memory is what is bounded).
+      add_search_stats(searched.stats, result.search);
+      release_free_memory();
+      SearchOptions lean = round_options;
+      lean.engine = policy.memory_bound_engine;
+      searched = run_search(grounded.task, lean);
+    }
     add_search_stats(searched.stats, result.search);
     result.status = searched.status;
     if (searched.status == SearchStatus::kSolved) {
@@ -290,6 +329,14 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
     }
     const bool final_status = searched.status == SearchStatus::kNodeLimit ||
                               searched.status == SearchStatus::kMemoryLimit;
+    if (memory_bounded && searched.status == SearchStatus::kMemoryLimit) {
+      // The bound, not the memory itself: ends the attempt as the instance cap does (and the
+      // freed heap goes back, so that the next attempt starts below the bound).
+      release_free_memory();
+      result.grounding.capped = true;
+      result.detail = fmt::format("the search of a cut round reached its memory bound of {} MiB",
+                                  policy.cut_search_memory_mb);
+    }
     if (capped && (searched.status == SearchStatus::kUnsolvable ||
                    searched.status == SearchStatus::kExhausted)) {
       // Not a proof (a sub-task's): the memory cap is what stopped the attempt.
@@ -297,7 +344,7 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
       result.detail = fmt::format("no plan within the memory cap of {} action instances{}",
                                   max_instances, focused ? " (focused order)" : "");
     }
-    if (!cut || capped || final_status || options.deadline.expired()) break;
+    if (!cut || capped || final_status || cut_bounded(options.deadline).expired()) break;
   }
   result.seconds = seconds_since(start);
   return result;

@@ -303,6 +303,82 @@ TEST(PartialSolve, CappedLastStepHandsOverToTheFallback) {
   for (const StepReport& step : paper.steps) EXPECT_NE(step.step, StepKind::kFallback);
 }
 
+// The cut rounds' search memory bound (GroundingPolicy::cut_search_memory_mb): a cut round whose
+// search passes it ends the attempt with the memory limit, marked capped (so a method hands over
+// to the fallback), and the detail names the bound, after a second search of the round with
+// memory_bound_engine; a task grounded whole is not bounded; 0 is no bound. 1 MiB: the
+// process's resident memory is always above it.
+TEST(PartialSolve, CutRoundSearchMemoryBoundEndsTheAttemptAsTheCap) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  GroundingPolicy bounded = policy(GroundingMode::kPartial);
+  bounded.cut_search_memory_mb = 1;
+  const SolveResult ended = solve(task, task, within(60), bounded);
+  EXPECT_EQ(ended.status, SearchStatus::kMemoryLimit);
+  EXPECT_TRUE(ended.grounding.partial);
+  EXPECT_TRUE(ended.grounding.capped);
+  EXPECT_EQ(ended.grounding.rounds, 1);
+  EXPECT_NE(ended.detail.find("memory bound of 1 MiB"), std::string::npos) << ended.detail;
+  // The round was searched again with memory_bound_engine (the default bfws stopped first): an
+  // unknown engine there is an error, none is no second search.
+  GroundingPolicy retried = bounded;
+  retried.memory_bound_engine = "no-such-engine";
+  EXPECT_THROW(solve(task, task, within(60), retried), FlaxError);
+  retried.memory_bound_engine = "";
+  EXPECT_EQ(solve(task, task, within(60), retried).status, SearchStatus::kMemoryLimit);
+
+  GroundingPolicy whole = policy(GroundingMode::kAuto);
+  whole.cut_search_memory_mb = 1;
+  const SolveResult kept = solve(task, task, within(60), whole);
+  EXPECT_EQ(kept.status, SearchStatus::kSolved);
+  EXPECT_FALSE(kept.grounding.partial);
+
+  bounded.cut_search_memory_mb = 0;
+  const SolveResult free = solve(task, task, within(60), bounded);
+  EXPECT_EQ(free.status, SearchStatus::kSolved);
+  EXPECT_TRUE(free.plan_on_full.has_value());
+}
+
+// A pruned last step ended by that bound hands over to the fallback, as at the instance cap.
+TEST(PartialSolve, MemoryBoundedLastStepHandsOverToTheFallback) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  const std::string rules = std::string(FLAX_SOURCE_DIR) + "/data/rules/";
+  const Domain& domain = *mazenamo::builtin_domain();
+  const RelaxationRules relax =
+      RelaxationRules::load(rules + "mazenamo_relaxation_rules_1.json", domain);
+  const ComplementaryRules comp =
+      ComplementaryRules::load(rules + "mazenamo_complementary_rules.json", domain);
+  MethodOptions options;
+  options.method = Method::kFlax;
+  options.time_limit = 30;
+  options.probe_nodes = 0;
+  options.relaxation_rules = &relax;
+  options.complementary_rules = &comp;
+  // As in CappedLastStepHandsOverToTheFallback: three wall cells of the last row left out.
+  options.scorer = [](const LiftedTask& t) {
+    std::vector<double> scores(t.num_objects(), 0.9);
+    for (const char* cell : {"p96", "p97", "p98", "o97", "o98", "o99"}) {
+      if (auto id = t.find_object(cell)) scores[*id] = 0.0;
+    }
+    return scores;
+  };
+  options.grounding.mode = GroundingMode::kPartial;
+  options.grounding.cut_search_memory_mb = 1;  // every cut round's search ends at once
+  const MethodResult result = run_method(task, options);
+  std::string steps;
+  for (const StepReport& step : result.steps) {
+    steps += std::string(to_string(step.step)) + " " + std::to_string(step.objects) + " " +
+             to_string(step.status) + "; ";
+  }
+  SCOPED_TRACE(steps);
+  ASSERT_GE(result.steps.size(), 2u);
+  const StepReport& before = result.steps[result.steps.size() - 2];
+  EXPECT_EQ(before.step, StepKind::kComplement);
+  EXPECT_EQ(before.status, SearchStatus::kMemoryLimit);
+  EXPECT_TRUE(before.grounding.capped);
+  EXPECT_EQ(result.steps.back().step, StepKind::kFallback);
+  EXPECT_EQ(result.steps.back().objects, task.num_objects());
+}
+
 // cut_engine searches the cut rounds only: a task grounded whole never uses it.
 TEST(PartialSolve, CutEngineSearchesOnlyCutRounds) {
   const LiftedTask task = example("mazenamo_10x10.pddl");
@@ -326,6 +402,44 @@ TEST(PartialSolve, CutEngineSearchesOnlyCutRounds) {
   EXPECT_TRUE(lama.plan_on_full.has_value());
   // Different engines on the same cut task: their searches differ.
   EXPECT_NE(lama.search.expansions, bfws.search.expansions);
+}
+
+// GroundingPolicy::cut_deadline (issue 19: flax's shorter step 1 once a PLOI attempt is cut)
+// bounds only cut rounds: a task grounded whole ignores it; a cut round's search ends by it (and
+// with cut_deadline_now on a task known too big, round 1's grounding too); a later deadline
+// changes nothing.
+TEST(PartialSolve, CutDeadlineBoundsOnlyCutRounds) {
+  const LiftedTask task = example("mazenamo_10x10.pddl");
+  GroundingPolicy whole = policy(GroundingMode::kAuto);
+  whole.cut_deadline = Deadline::in_seconds(0);
+  whole.cut_deadline_now = true;
+  const SolveResult kept = solve(task, task, within(60), whole);
+  EXPECT_EQ(kept.status, SearchStatus::kSolved);
+  EXPECT_FALSE(kept.grounding.partial);
+
+  GroundingPolicy cut = policy(GroundingMode::kPartial);
+  cut.cut_deadline = Deadline::in_seconds(0);
+  const SolveResult ended = solve(task, task, within(60), cut);
+  EXPECT_EQ(ended.status, SearchStatus::kTimeLimit);
+  EXPECT_TRUE(ended.grounded);  // round 1 was grounded (by the attempt's own deadline)
+  EXPECT_TRUE(ended.grounding.partial);
+  EXPECT_EQ(ended.grounding.rounds, 1);
+  EXPECT_EQ(ended.search.expansions, 0);
+
+  cut.cut_deadline_now = true;  // the caller knows the task is cut: its grounding ends too
+  cut.known_too_big = true;
+  const SolveResult unground = solve(task, task, within(60), cut);
+  EXPECT_EQ(unground.status, SearchStatus::kTimeLimit);
+  EXPECT_FALSE(unground.grounded);
+
+  GroundingPolicy later = policy(GroundingMode::kPartial);
+  later.cut_deadline = Deadline::in_seconds(120);
+  const SolveResult same = solve(task, task, within(60), later);
+  const SolveResult plain = solve(task, task, within(60), policy(GroundingMode::kPartial));
+  ASSERT_EQ(same.status, SearchStatus::kSolved);
+  EXPECT_EQ(same.grounding.rounds, plain.grounding.rounds);
+  EXPECT_EQ(same.grounding.operators, plain.grounding.operators);
+  EXPECT_EQ(same.search.expansions, plain.search.expansions);
 }
 
 TEST(PartialSolve, MethodsUseThePolicy) {
