@@ -107,7 +107,7 @@ TEST_F(DomainsCli, PlanRunsTheFullTaskAlongsideOnSokomindPlusOnlyByDefault) {
   EXPECT_EQ(bad.code, 2) << bad.err;
   EXPECT_NE(bad.err.find("--full-task"), std::string::npos) << bad.err;
   const Result weighted =
-      flax("plan " + domain + " " + task + " --time-limit 60 --full-task-weight 2");
+      flax("plan " + domain + " " + task + " --time-limit 60 --threads 1 --full-task-weight 2");
   EXPECT_EQ(weighted.code, 0) << weighted.err;
   EXPECT_NE(weighted.err.find(note), std::string::npos) << weighted.err;
   const Result bad_weight = flax("plan " + domain + " " + task + " --full-task-weight 0");
