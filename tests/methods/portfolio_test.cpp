@@ -3,7 +3,9 @@
 // assertions: "promptly" is checked as "long before the member's own budget".
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <limits>
 #include <stop_token>
 #include <string>
 #include <thread>
@@ -130,22 +132,31 @@ TEST(Portfolio, AMemberErrorStopsTheOthersAndIsRethrown) {
   EXPECT_LT(seconds_since(start), 100.0);
 }
 
-// A member's prepare hook runs on its own thread: while member 0 is still in its hook (it counts
-// work there, 1,000 units a millisecond, far below an engine's rate, until its stop comes),
-// member 1 runs and wins. Were the
-// hooks run before the members start, no member would answer while member 0 waits, its count
-// would never pass an answer, and the test would fail on its bound.
+// A member's prepare hook runs on its own thread: member 0's hook waits, counting no work, until
+// some member has answered (the shared bound its meter compares with is set), then counts work,
+// 1,000 units a step, until its stop comes. Member 1 runs meanwhile and wins. Were the hooks run
+// before the members start, nobody would answer while member 0 waits, and the test would fail on
+// its wait's cap. Waiting for the answer (rather than counting at some rate from the start) keeps
+// the test free of timing: however slow member 1 is (sanitizers, a loaded machine), member 0 is
+// still behind when it answers.
 TEST(Portfolio, APrepareHookDelaysOnlyItsOwnMember) {
   const LiftedTask task = reference_task("10x10_easy", 1);
   MethodOptions pure;
   pure.method = Method::kPure;
   pure.time_limit = 300;
+  bool saw_answer = false;
   bool saw_stop = false;
   PortfolioMember waiting{"waiting", pure};
-  waiting.prepare = [&saw_stop](MethodOptions& options) {
+  waiting.prepare = [&saw_answer, &saw_stop](MethodOptions& options) {
+    const WorkMeter* meter = detail::current_work_meter;
+    if (meter == nullptr || meter->bound == nullptr) return;
     const auto start = std::chrono::steady_clock::now();
-    while (!options.stop.stop_requested() && seconds_since(start) < 100.0) {
+    while (meter->bound->load() == std::numeric_limits<uint64_t>::max() &&
+           seconds_since(start) < 100.0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    saw_answer = meter->bound->load() != std::numeric_limits<uint64_t>::max();
+    while (!options.stop.stop_requested() && seconds_since(start) < 100.0) {
       count_work(1000);
     }
     saw_stop = options.stop.stop_requested();
@@ -153,6 +164,7 @@ TEST(Portfolio, APrepareHookDelaysOnlyItsOwnMember) {
   MethodOptions lama = pure;
   lama.engine = "lama-first";
   const PortfolioResult result = run_portfolio(task, {waiting, {"fast", lama}});
+  EXPECT_TRUE(saw_answer);
   EXPECT_TRUE(saw_stop);
   ASSERT_EQ(result.winner, std::optional<size_t>(1));
   ASSERT_TRUE(result.result.plan.has_value());
