@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -121,6 +122,15 @@ struct PartialGroundingOptions {
 };
 GroundingResult ground_partial(const LiftedTask& task, const PartialGroundingOptions& options,
                                const Deadline& deadline = Deadline());
+
+// Whether every positive goal atom of `task` is reachable in its delete relaxation (the
+// exploration's relaxation: negative fluent preconditions assumed satisfiable), decided by a
+// complete exploration that keeps no action instance: its memory is the reachable atoms' only,
+// so it completes where the instances would not fit (a round capped by `max_instances` whose
+// instances reach no goal). Stops as soon as the goal atoms are all reached. false proves `task`
+// unsolvable; std::nullopt: the deadline expired first.
+std::optional<bool> goal_reachable_in_relaxation(const LiftedTask& task,
+                                                 const Deadline& deadline = Deadline());
 
 // "(action a b)" of a ground operator.
 std::string operator_name(const GroundOperator& op, const LiftedTask& task);

@@ -55,4 +55,13 @@ GroundingResult ground_partial(const LiftedTask& task, const PartialGroundingOpt
   return result;
 }
 
+std::optional<bool> goal_reachable_in_relaxation(const LiftedTask& task,
+                                                 const Deadline& deadline) {
+  try {
+    return grounding::goal_relaxed_reachable(task, deadline);
+  } catch (const grounding::TimeUp&) {
+    return std::nullopt;
+  }
+}
+
 }  // namespace flax

@@ -57,6 +57,38 @@ class Explorer {
     return std::move(result_);
   }
 
+  // run()'s complete exploration keeping no action instance (only the atoms they add), which
+  // stops as soon as every positive goal atom has been interned: whether the goal is reachable
+  // in the delete relaxation. Its memory is the atom table's, so it completes where the
+  // instances would not fit (issue 19: a capped round reached no goal).
+  bool goal_reachable() {
+    keep_instances_ = false;
+    prepare();
+    std::vector<GroundAtom> goal;
+    for (const GoalLiteral& literal : task_.goal) {
+      if (!literal.negated) goal.push_back(literal.atom);
+    }
+    size_t found = 0;
+    auto all_found = [&] {
+      while (found < goal.size() &&
+             result_.atoms.find(goal[found].predicate, goal[found].args) >= 0) {
+        ++found;
+      }
+      return found == goal.size();
+    };
+    if (all_found()) return true;
+    for (int32_t next = 0; next < result_.atoms.size(); ++next) {
+      const PredicateId predicate = result_.atoms.predicate(next);
+      if (!result_.fluent_predicate[predicate]) continue;
+      if ((next & 255) == 0) {
+        if ((count_work(256), deadline_.expired())) throw TimeUp{};
+        if (all_found()) return true;
+      }
+      process(next);
+    }
+    return all_found();
+  }
+
   // Knuth's generalisation of Dijkstra over the atoms: an instance costs at least as much as its
   // dearest precondition, so an atom's cost is final when it is popped, and the instances found
   // up to any popped cost are a prefix of the discovery order (their atoms a prefix of the ids).
@@ -553,6 +585,10 @@ class Explorer {
   void emit(const CompiledSchema& schema) {
     if ((++emitted_ & 4095) == 0 && (count_work(4096), deadline_.expired())) throw TimeUp{};
     if (emitted_ > max_instances_) throw TooManyInstances{};
+    if (!keep_instances_) {
+      add_atoms_only(schema);
+      return;
+    }
     result_.action.push_back(schema.id);
     result_.args.insert(result_.args.end(), binding_.begin(), binding_.end());
     result_.args_begin.push_back(static_cast<uint32_t>(result_.args.size()));
@@ -586,8 +622,25 @@ class Explorer {
     result_.add_begin.push_back(static_cast<uint32_t>(result_.add.size()));
   }
 
+  // emit() of goal_reachable(): the add effects are interned (and so processed later), the
+  // instance is not kept.
+  void add_atoms_only(const CompiledSchema& schema) {
+    const ActionSchema& source = task_.domain->actions[schema.id];
+    for (const Literal& effect : source.add_effects) {
+      scratch_.clear();
+      for (const Term& term : effect.args) scratch_.push_back(value_of(term));
+      auto [id, inserted] = result_.atoms.insert(effect.predicate, scratch_);
+      (void)id;
+      if (inserted) {
+        result_.initially_true.push_back(0);
+        processed_.push_back(0);
+      }
+    }
+  }
+
   const LiftedTask& task_;
   const Deadline& deadline_;
+  bool keep_instances_ = true;
   Exploration result_;
   std::vector<uint8_t> processed_;
   std::vector<std::vector<int32_t>> by_predicate_;
@@ -677,6 +730,11 @@ Exploration explore_bounded(const LiftedTask& task, const Deadline& deadline,
                             const ExploreLimits& limits, ExploreOutcome& outcome) {
   Explorer explorer(task, deadline);
   return explorer.run_bounded(limits, outcome);
+}
+
+bool goal_relaxed_reachable(const LiftedTask& task, const Deadline& deadline) {
+  Explorer explorer(task, deadline);
+  return explorer.goal_reachable();
 }
 
 }  // namespace flax::grounding

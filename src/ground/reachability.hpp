@@ -118,4 +118,11 @@ struct ExploreOutcome {
 Exploration explore_bounded(const LiftedTask& task, const Deadline& deadline,
                             const ExploreLimits& limits, ExploreOutcome& outcome);
 
+// Whether every positive goal atom is reachable in the delete relaxation (explore()'s
+// relaxation), by explore()'s complete exploration without keeping any action instance: its
+// memory is the reached atoms' only, so it completes on tasks whose instances would not fit in
+// memory. Stops as soon as the goal atoms have all been reached. false proves the task
+// unsolvable. Throws TimeUp when the deadline expires first.
+bool goal_relaxed_reachable(const LiftedTask& task, const Deadline& deadline);
+
 }  // namespace flax::grounding

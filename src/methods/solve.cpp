@@ -285,6 +285,23 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
     }
     if (!take_grounding(grounded, result)) {
       if (capped && grounded.status == GroundingStatus::kUnsolvable) {
+        // The cheapest instances reach no goal: is the goal beyond the cap, or nowhere? The
+        // complete exploration of the task's atoms alone (no instances kept: it fits where the
+        // round did not) decides; an unreachable goal proves `task` unsolvable (issue 19: a
+        // 30x30 maze whose goal cell is walled in ended at the cap in 7 s of a 60 s budget).
+        const auto proof_start = Clock::now();
+        const std::optional<bool> reachable =
+            goal_reachable_in_relaxation(task, ground_deadline);
+        ground_seconds += seconds_since(proof_start);
+        result.grounding.seconds = ground_seconds;
+        if (reachable && !*reachable) {
+          result.status = SearchStatus::kUnsolvable;
+          result.detail = fmt::format(
+              "the goal is unreachable in the delete relaxation (the complete exploration of "
+              "the task's atoms, past the memory cap of {} action instances)",
+              max_instances);
+          break;
+        }
         result.status = SearchStatus::kMemoryLimit;
         result.detail = fmt::format("the goal lies beyond the memory cap of {} action instances "
                                     "(the {} cheapest{} reach no goal)",

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "flax/ground_task.hpp"
 #include "flax/pddl.hpp"
@@ -229,6 +231,43 @@ TEST(PartialGrounding, UnreachableGoalIsProvedOnTheFullExploration) {
   EXPECT_EQ(g.status, GroundingStatus::kUnsolvable);
   EXPECT_FALSE(g.stats.partial);
   EXPECT_EQ(g.stats.goal_cost, -1);
+}
+
+// goal_reachable_in_relaxation(): the complete exploration without instances answers what
+// grounding's own goal check answers, on solvable tasks and on tasks whose goal grounding proves
+// unreachable; it stops early on a reachable goal; an expired deadline gives no answer.
+TEST(PartialGrounding, GoalReachabilityWithoutInstancesAgreesWithGrounding) {
+  const LiftedTask line = testing::task_from_text(R"(
+(define (domain line) (:requirements :strips)
+  (:predicates (at ?x) (link ?x ?y))
+  (:action go :parameters (?x ?y) :precondition (and (at ?x) (link ?x ?y))
+   :effect (and (at ?y) (not (at ?x)))))
+)", R"(
+(define (problem line-1) (:domain line) (:objects a b c d)
+  (:init (at a) (link a b) (link b a) (link c d))
+  (:goal (at d)))
+)");
+  EXPECT_EQ(goal_reachable_in_relaxation(line), std::optional<bool>(false));
+  EXPECT_EQ(goal_reachable_in_relaxation(line, Deadline::in_seconds(0)), std::nullopt);
+
+  std::vector<LiftedTask> tasks;
+  tasks.push_back(line);
+  tasks.push_back(example("mazenamo_10x10.pddl"));
+  tasks.push_back(example("mazenamo_15x15.pddl"));
+  const std::string ipc = FLAX_TEST_DATA_DIR "/ipc/";
+  for (const char* problem : {"blocks/probBLOCKS-4-0.pddl", "gripper/prob01.pddl"}) {
+    const std::string path = ipc + problem;
+    tasks.push_back(load_task(path.substr(0, path.rfind('/')) + "/domain.pddl", path));
+  }
+  int unsolvable = 0;
+  for (const LiftedTask& task : tasks) {
+    const GroundingResult g = ground(task);
+    const std::optional<bool> reachable = goal_reachable_in_relaxation(task);
+    ASSERT_TRUE(reachable.has_value());
+    EXPECT_EQ(*reachable, g.status != GroundingStatus::kUnsolvable) << g.reason;
+    unsolvable += g.status == GroundingStatus::kUnsolvable;
+  }
+  EXPECT_EQ(unsolvable, 1);
 }
 
 TEST(PartialGrounding, DeadlineGivesTimeLimit) {

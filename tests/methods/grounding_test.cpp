@@ -136,6 +136,45 @@ TEST(PartialSolve, DeadlinePassedAfterGroundingEndsTheAttempt) {
   EXPECT_EQ(solved.status, SearchStatus::kSolved);
 }
 
+// A capped round whose instances reach no goal asks whether the goal is reachable at all: the
+// complete exploration of the atoms alone proves a walled-in goal unsolvable, where the cap
+// alone could only stop with the memory limit (issue 19: a 30x30 maze whose goal cell is walled
+// in). The solvable example under the same cap still stops with the memory limit (below).
+TEST(PartialSolve, ACappedRoundProvesAnUnreachableGoalUnsolvable) {
+  // The bundled 10x10 example with its goal cell (row 3, column 1) walled in.
+  const LiftedTask walled = mazenamo::task_from_map(mazenamo::parse_map_text(
+      "##########\n"
+      "#>.H....##\n"
+      "######L###\n"
+      "#G#..L...#\n"
+      "####.#H#.#\n"
+      "#.#..#..L#\n"
+      "#.H.##.#.#\n"
+      "#...#..#.#\n"
+      "#L#...H..#\n"
+      "##########\n",
+      "<walled>"));
+  EXPECT_EQ(ground(walled).status, GroundingStatus::kUnsolvable);
+  GroundingPolicy tiny = policy(GroundingMode::kPartial);
+  tiny.max_instances = 10;
+  const SolveResult proved = solve(walled, walled, within(60), tiny);
+  EXPECT_EQ(proved.status, SearchStatus::kUnsolvable);
+  EXPECT_TRUE(proved.grounding.capped);
+  EXPECT_NE(proved.detail.find("unreachable in the delete relaxation"), std::string::npos)
+      << proved.detail;
+  // The method on top of it: flax's last step on the full task is such a round, so the call
+  // ends with the proof, not at the memory limit.
+  GroundingPolicy auto_tiny = policy(GroundingMode::kAuto);
+  auto_tiny.auto_full_below = 10;
+  auto_tiny.max_instances = 10;
+  MethodOptions pure;
+  pure.method = Method::kPure;
+  pure.time_limit = 60;
+  pure.grounding = auto_tiny;
+  const MethodResult method = run_method(walled, pure);
+  EXPECT_EQ(method.status, SearchStatus::kUnsolvable);
+}
+
 // The memory cap in solve(): a capped round is the last one; below what the goal needs the
 // attempt ends at once with the memory limit (not "unsolvable": nothing was proved); a memory
 // limit of the search lowers the cap; with room for a plan the capped round solves the task.
