@@ -10,20 +10,13 @@
 //   null, the caller guarantees that every tuple of `facts` without a fact of `new_facts` was
 //   recorded in this partition before (the parent's partition was the same): only tuples with a
 //   new fact are looked at, O(|new| * |facts|) instead of O(|facts|^2).
-// - Pairs are kept per partition, allocated when the partition first stores a pair, in one of two
-//   forms. A table of at most `dense_limit_bytes` is a dense triangular bit table from calloc, so a
-//   large one is fresh zero pages that the kernel maps only where a bit is touched (a 15x15 task's
-//   table is 2.5 MB per partition; clearing it by hand was about 40% of a short search's time).
-//   A larger table (tens of thousands of facts) starts as a hash set of the pairs recorded, and
-//   becomes the dense table once the set would take half the table's bytes: a state of V facts
-//   records V(V-1)/2 pairs spread over the whole table, so at 50x50 MazeNamo (109,000 facts,
-//   1,300 variables) one evaluation touched every page of a 742 MB table (issue 19), where the
-//   set holds its 842,000 pairs in 16 MB. The form changes the memory and the speed only: every
-//   evaluation's novelty is the same either way.
-// - Once the pair tables (dense bytes, and the sets' capacity) would pass `pair_budget_bytes`,
-//   new partitions measure width 1 only (their states get 1 or 3), and a set that cannot grow
-//   within it is dropped: its partition measures width 1 from then on. Memory stays bounded and
-//   results stay deterministic (the cuts depend only on the order of evaluations).
+// - Pairs are kept as one dense triangular bit table per partition, allocated when the partition
+//   first stores a pair. The table comes from calloc, so a large one is fresh zero pages that
+//   the kernel maps only where a bit is touched: a 15x15 task's table is 2.5 MB per partition,
+//   and clearing it by hand (vector::assign) was about 40% of a short search's time. Once the
+//   pair tables would pass `pair_budget_bytes`, new partitions measure width 1 only (their
+//   states get 1 or 3): memory stays bounded and results stay deterministic (the cut depends
+//   only on the order of evaluations).
 #pragma once
 
 #include <cstdint>
@@ -36,9 +29,7 @@ namespace flax::search {
 
 class NoveltyTables {
  public:
-  static constexpr int64_t kDefaultDenseLimitBytes = int64_t{8} << 20;
-  NoveltyTables(int32_t num_facts, int max_width, int64_t pair_budget_bytes,
-                int64_t dense_limit_bytes = kDefaultDenseLimitBytes);
+  NoveltyTables(int32_t num_facts, int max_width, int64_t pair_budget_bytes);
 
   int evaluate(int32_t partition, std::span<const int32_t> facts,
                const std::vector<int32_t>* new_facts);
@@ -50,24 +41,13 @@ class NoveltyTables {
   struct FreeDeleter {
     void operator()(uint64_t* p) const { std::free(p); }
   };
-  // Open addressing, linear probing; a slot holds a pair's index plus one (0: empty).
-  struct PairSet {
-    std::vector<uint64_t> slots;
-    size_t count = 0;
-  };
   struct Partition {
     std::vector<uint64_t> facts;  // bit per fact
-    // Bit per unordered pair {a, b}, a != b (pair_words_ words); null: no dense table.
+    // Bit per unordered pair {a, b}, a != b (pair_words_ words); null: width 1 only.
     std::unique_ptr<uint64_t[], FreeDeleter> pairs;
-    // The pairs recorded, while the dense table would be larger than dense_limit_bytes_.
-    std::unique_ptr<PairSet> sparse;
-    bool pairs_refused = false;  // width 1 only
+    bool pairs_refused = false;
   };
   Partition& partition(int32_t id);
-  // Records the pair in whichever form the partition keeps; returns whether it was new. May turn
-  // the set into the dense table, or drop it (budget).
-  bool record_pair(Partition& p, uint64_t index);
-  bool allocate_dense(Partition& p);
   // Sets the bit; returns whether it was clear.
   static bool test_and_set(uint64_t* bits, uint64_t index) {
     uint64_t& word = bits[index >> 6];
@@ -84,7 +64,6 @@ class NoveltyTables {
   int32_t num_facts_;
   int max_width_;
   int64_t pair_budget_bytes_;
-  int64_t dense_limit_bytes_;
   int64_t pair_bytes_used_ = 0;
   uint64_t pair_words_ = 0;
   std::vector<Partition> partitions_;
