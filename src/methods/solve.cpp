@@ -285,15 +285,20 @@ SolveResult solve_in_rounds(const LiftedTask& task, const LiftedTask* full,
     }
     if (!take_grounding(grounded, result)) {
       if (capped && grounded.status == GroundingStatus::kUnsolvable) {
-        // The cheapest instances reach no goal: is the goal beyond the cap, or nowhere? The
-        // complete exploration of the task's atoms alone (no instances kept: it fits where the
-        // round did not) decides; an unreachable goal proves `task` unsolvable (issue 19: a
-        // 30x30 maze whose goal cell is walled in ended at the cap in 7 s of a 60 s budget).
-        const auto proof_start = Clock::now();
-        const std::optional<bool> reachable =
-            goal_reachable_in_relaxation(task, ground_deadline);
-        ground_seconds += seconds_since(proof_start);
-        result.grounding.seconds = ground_seconds;
+        // The cheapest instances reach no goal: is the goal beyond the cap, or nowhere? On the
+        // whole task the complete exploration of its atoms alone (no instances kept: it fits
+        // where the round did not) decides; an unreachable goal proves the task unsolvable
+        // (issue 19: a 30x30 maze whose goal cell is walled in ended at the cap in 7 s of a 60 s
+        // budget). A pruned task's attempt still ends at the cap: proving each of PLOI's sets
+        // unsolvable only kept PLOI going where the relax step was faster (20x20 #4, 30x30 #10).
+        const bool whole_task = full == nullptr || task.num_objects() >= full->num_objects();
+        std::optional<bool> reachable;
+        if (whole_task) {
+          const auto proof_start = Clock::now();
+          reachable = goal_reachable_in_relaxation(task, ground_deadline);
+          ground_seconds += seconds_since(proof_start);
+          result.grounding.seconds = ground_seconds;
+        }
         if (reachable && !*reachable) {
           result.status = SearchStatus::kUnsolvable;
           result.detail = fmt::format(
