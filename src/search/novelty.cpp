@@ -1,6 +1,9 @@
 #include "search/novelty.hpp"
 
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <new>
 #include <utility>
 
@@ -14,6 +17,28 @@ NoveltyTables::NoveltyTables(int32_t num_facts, int max_width, int64_t pair_budg
   pair_words_ = (n * (n > 0 ? n - 1 : 0) / 2 + 63) / 64;
 }
 
+void NoveltyTableDeleter::operator()(uint64_t* p) const {
+  if (p == nullptr) return;
+  if (mapped_bytes > 0) {
+    munmap(p, mapped_bytes);
+  } else {
+    std::free(p);
+  }
+}
+
+NoveltyTables::Table NoveltyTables::zeroed_table(uint64_t words) {
+  constexpr uint64_t kMapFromBytes = uint64_t{16} << 20;
+  const uint64_t bytes = words * sizeof(uint64_t);
+  if (bytes >= kMapFromBytes) {
+    void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    return Table(static_cast<uint64_t*>(p), NoveltyTableDeleter{static_cast<size_t>(bytes)});
+  }
+  void* p = std::calloc(words, sizeof(uint64_t));
+  if (p == nullptr) throw std::bad_alloc();
+  return Table(static_cast<uint64_t*>(p), NoveltyTableDeleter{0});
+}
+
 NoveltyTables::Partition& NoveltyTables::partition(int32_t id) {
   if (id >= static_cast<int32_t>(partitions_.size())) partitions_.resize(id + 1);
   Partition& p = partitions_[id];
@@ -21,9 +46,8 @@ NoveltyTables::Partition& NoveltyTables::partition(int32_t id) {
   if (max_width_ >= 2 && !p.pairs && !p.pairs_refused && pair_words_ > 0) {
     const int64_t bytes = static_cast<int64_t>(pair_words_ * sizeof(uint64_t));
     if (pair_bytes_used_ + bytes <= pair_budget_bytes_) {
-      // calloc: zeroed lazily by the kernel for large blocks (see the header).
-      p.pairs.reset(static_cast<uint64_t*>(std::calloc(pair_words_, sizeof(uint64_t))));
-      if (!p.pairs) throw std::bad_alloc();
+      // Zero pages the kernel maps as bits are set, for a large table (see the header).
+      p.pairs = zeroed_table(pair_words_);
       pair_bytes_used_ += bytes;
     } else {
       p.pairs_refused = true;

@@ -10,15 +10,21 @@
 //   null, the caller guarantees that every tuple of `facts` without a fact of `new_facts` was
 //   recorded in this partition before (the parent's partition was the same): only tuples with a
 //   new fact are looked at, O(|new| * |facts|) instead of O(|facts|^2).
-// - Pairs are kept as one dense triangular bit table per partition, allocated when the partition
-//   first stores a pair. The table comes from calloc, so a large one is fresh zero pages that
-//   the kernel maps only where a bit is touched: a 15x15 task's table is 2.5 MB per partition,
-//   and clearing it by hand (vector::assign) was about 40% of a short search's time. Once the
-//   pair tables would pass `pair_budget_bytes`, new partitions measure width 1 only (their
+// - Pairs are kept as one dense triangular bit table per partition, allocated when the
+//   partition first stores a pair. A table of 16 MiB or more is mapped straight from the kernel
+//   (mmap), so it is fresh zero pages that the kernel maps only where a bit is touched: a
+//   state's pairs lie in the rows of its facts, a few pages each. Not calloc: flax's main()
+//   keeps blocks below 256 MiB in the heap (mallopt), and calloc must clear a recycled heap
+//   block by hand, touching all of it. At 50x50 MazeNamo (issue 19) a PLOI round's 742 MB table
+//   (108,953 facts) came from the heap the previous round's tables had freed, and its clearing
+//   took the run from 430 to 1,061 MB in one evaluation. (A 15x15 task's table is 2.5 MB per
+//   partition; clearing it by vector::assign was about 40% of a short search's time.) Smaller
+//   tables come from calloc. Once the pair tables would pass `pair_budget_bytes`, new partitions measure width 1 only (their
 //   states get 1 or 3): memory stays bounded and results stay deterministic (the cut depends
 //   only on the order of evaluations).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
@@ -26,6 +32,12 @@
 #include <vector>
 
 namespace flax::search {
+
+// Frees a pair table: munmap for a mapped one (`mapped_bytes` > 0), free for one from calloc.
+struct NoveltyTableDeleter {
+  size_t mapped_bytes = 0;
+  void operator()(uint64_t* p) const;
+};
 
 class NoveltyTables {
  public:
@@ -38,13 +50,12 @@ class NoveltyTables {
   int64_t memory_bytes() const;
 
  private:
-  struct FreeDeleter {
-    void operator()(uint64_t* p) const { std::free(p); }
-  };
+  using Table = std::unique_ptr<uint64_t[], NoveltyTableDeleter>;
+  static Table zeroed_table(uint64_t words);
   struct Partition {
     std::vector<uint64_t> facts;  // bit per fact
     // Bit per unordered pair {a, b}, a != b (pair_words_ words); null: width 1 only.
-    std::unique_ptr<uint64_t[], FreeDeleter> pairs;
+    Table pairs;
     bool pairs_refused = false;
   };
   Partition& partition(int32_t id);
