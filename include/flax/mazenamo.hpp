@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -126,6 +127,20 @@ LiftedTask load_task_or_map(const std::string& path, const std::string& domain_p
 // MazeNamo grid task (cells not named p0 .. p{n*n-1}, adjacency facts not those of the grid,
 // inconsistent occupancy, goal not a single `rAt`).
 Map map_from_task(const LiftedTask& task);
+
+// A sound proof that a maze cannot be solved, or nothing: box reachability, a monotone
+// over-approximation of the reachable states that, unlike the delete relaxation of the PDDL
+// task, keeps a box's position and the emptiness of its cell together. Sets that only grow: the
+// cells the robot can stand on, the cells that can be empty, per box the cells it can stand on
+// (on the ground), and the light boxes that can be held; rules for a move, a push, a pick-up (from
+// the ground or from a heavy box) and a placement (docs/mazenamo.md, "Proving a maze unsolvable").
+// Every reachable state has its robot on a robot cell, so a goal cell outside them proves the
+// maze unsolvable: the reason names the goal cell and how many cells the robot can reach.
+// O(passes x cells x boxes at a cell); milliseconds at 50x50.
+std::optional<std::string> box_reachability_proof(const Map& map);
+// The same for a task, when it is a MazeNamo grid task (map_from_task() reads it); nothing
+// otherwise.
+std::optional<std::string> unsolvable_proof(const LiftedTask& task);
 
 // Reads any state of a MazeNamo task (e.g. from flax::simulate) as a map. Precomputes the
 // task's cell and obstacle tables once, so a plan's states convert fast.

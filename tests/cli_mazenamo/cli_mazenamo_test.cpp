@@ -61,6 +61,38 @@ TEST_F(FlaxMazenamo, ShowAndConvert) {
   EXPECT_NE(err_.find("bad.map:2:2: unknown map character '?'"), std::string::npos) << err_;
 }
 
+// A maze that box reachability proves unsolvable (two heavy boxes block each other in the
+// corridor to the goal; flax/mazenamo.hpp): `flax plan` says so at once, with every method,
+// exit 11, without grounding or searching.
+TEST_F(FlaxMazenamo, PlanProvesABlockedMazeUnsolvable) {
+  std::string map = "#########\n#>.L.HHG#\n";
+  for (int row = 2; row < 9; ++row) map += "#########\n";
+  std::ofstream(path("blocked.map")) << map;
+  ASSERT_EQ(flax("mazenamo convert " + quote(path("blocked.map")) + " --out " +
+                 quote(path("blocked.pddl"))),
+            0)
+      << err_;
+  const std::string domain = std::string(FLAX_SOURCE_DIR) + "/data/domains/mazenamo.pddl";
+  for (const char* method : {"pure", "flax"}) {
+    EXPECT_EQ(flax("plan " + quote(domain) + " " + quote(path("blocked.pddl")) + " --method " +
+                   method + " --threads 1 --time-limit 60 --stats-json " + quote(path("s.json"))),
+              11)
+        << err_;
+    EXPECT_EQ(out_, "");
+    EXPECT_NE(err_.find("unsolvable after"), std::string::npos) << err_;
+    EXPECT_NE(err_.find("box reachability: the goal cell (row 1, column 7) lies outside the 4 "
+                        "cells the robot can ever stand on"),
+              std::string::npos)
+        << err_;
+    const nlohmann::json stats = nlohmann::json::parse(slurp(path("s.json")));
+    EXPECT_EQ(stats["status"], "unsolvable");
+    EXPECT_TRUE(stats["steps"].empty()) << stats.dump();
+  }
+  // The bundled example is not touched by the check: it plans as before.
+  EXPECT_EQ(flax("plan " + quote(domain) + " " + quote(kTask) + " --threads 1 --quiet"), 0)
+      << err_;
+}
+
 TEST_F(FlaxMazenamo, GenerateWithoutSolvingResumes) {
   std::string out = path("set");
   ASSERT_EQ(flax("mazenamo generate --size 8 --count 3 --seed 11 --out " + quote(out) +

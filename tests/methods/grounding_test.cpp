@@ -23,6 +23,10 @@ LiftedTask example(const std::string& name) {
   return load_task(dir + "domains/mazenamo.pddl", dir + "examples/" + name);
 }
 
+LiftedTask maze(const std::string& text) {
+  return mazenamo::task_from_map(mazenamo::parse_map_text(text, "<test>"));
+}
+
 SearchOptions within(double seconds) {
   SearchOptions options;
   options.deadline = Deadline::in_seconds(seconds);
@@ -173,6 +177,18 @@ TEST(PartialSolve, ACappedRoundProvesAnUnreachableGoalUnsolvable) {
   pure.grounding = auto_tiny;
   const MethodResult method = run_method(walled, pure);
   EXPECT_EQ(method.status, SearchStatus::kUnsolvable);
+}
+
+// What MazeNamo's box reachability proves and the delete relaxation cannot (flax/mazenamo.hpp):
+// two heavy boxes in a corridor before the goal block each other, but a light box placed on a
+// heavy one and "picked up from the ground" there empties the heavy box's cell in the
+// relaxation, so grounding finds the goal reachable.
+TEST(PartialSolve, BoxReachabilityProvesWhatTheDeleteRelaxationCannot) {
+  std::string text = "#########\n#>.L.HHG#\n";
+  for (int row = 2; row < 9; ++row) text += "#########\n";
+  const LiftedTask task = maze(text);
+  EXPECT_EQ(ground(task).status, GroundingStatus::kOk);
+  EXPECT_TRUE(mazenamo::unsolvable_proof(task).has_value());
 }
 
 // The memory cap in solve(): a capped round is the last one; below what the goal needs the
