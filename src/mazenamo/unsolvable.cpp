@@ -1,5 +1,6 @@
 // box_reachability_proof(), unsolvable_proof(): a sound proof that a MazeNamo maze cannot be
 // solved (contract in include/flax/mazenamo.hpp; the same rules as scripts/mazenamo-unsolvable.py).
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -62,58 +63,100 @@ std::optional<std::string> box_reachability_proof(const Map& map) {
     held[add_box(true, -1, false)] = 1;
     any_held = true;
   }
-  robot[map.robot] = 1;
-  empty[map.robot] = 1;
-  // Sets only grow, so the passes end; each rule follows one of the domain's actions (below).
-  auto set = [](std::vector<char>& flags, int cell, bool& changed) {
-    if (!flags[cell]) {
-      flags[cell] = 1;
-      changed = true;
+  // A worklist over robot cells: a rule at robot cell p reads only p+d and p+2d, so a change at
+  // cell x queues the robot cells x-d and x-2d (and a new robot cell itself). Sets only grow, so
+  // the work ends; each rule follows one of the domain's actions.
+  std::vector<int> queue;
+  std::vector<char> queued(cells, 0);
+  auto enqueue = [&](int cell) {
+    if (cell >= 0 && robot[cell] && !queued[cell]) {
+      queued[cell] = 1;
+      queue.push_back(cell);
     }
   };
-  bool changed = true;
-  while (changed) {
-    changed = false;
-    for (int p = 0; p < cells; ++p) {
-      if (!robot[p]) continue;
-      for (int d = 0; d < 4; ++d) {
-        const int q = neighbour(p, d);
-        if (q < 0) continue;
-        if (empty[q]) set(robot, q, changed);  // a move (after turns)
-        const int beyond = neighbour(q, d);
-        const bool push_room = beyond >= 0 && empty[beyond];
-        for (size_t k = 0; k < boxes_at[q].size(); ++k) {
-          const int b = boxes_at[q][k];
-          if (push_room) {  // a push: the box to `beyond`, the robot into q, q empty
-            if (!own[b][beyond]) {
-              own[b][beyond] = 1;
-              boxes_at[beyond].push_back(b);
-              changed = true;
-            }
-            set(empty, q, changed);
-            set(robot, q, changed);
+  auto touch = [&](int cell) {
+    for (int d = 0; d < 4; ++d) {
+      const int back = neighbour(cell, (d + 2) % 4);
+      enqueue(back);
+      if (back >= 0) enqueue(neighbour(back, (d + 2) % 4));
+    }
+  };
+  auto set_empty = [&](int cell) {
+    if (!empty[cell]) {
+      empty[cell] = 1;
+      touch(cell);
+    }
+  };
+  auto set_robot = [&](int cell) {
+    if (!robot[cell]) {
+      robot[cell] = 1;
+      enqueue(cell);
+    }
+  };
+  auto set_common = [&](int cell) {
+    if (!common[cell]) {
+      common[cell] = 1;
+      touch(cell);
+    }
+  };
+  auto hold = [&](int b) {
+    if (held[b]) return;
+    held[b] = 1;
+    if (!any_held) {  // placements become possible next to every robot cell
+      any_held = true;
+      for (int c = 0; c < cells; ++c) enqueue(c);
+    }
+  };
+  robot[map.robot] = 1;
+  empty[map.robot] = 1;
+  enqueue(map.robot);
+  if (any_held) {
+    for (int c = 0; c < cells; ++c) enqueue(c);
+  }
+  // Per robot cell and direction: how many of boxes_at[q] were handled, and whether there was
+  // room to push then (it only appears): a cell processed again looks only at the boxes new at
+  // q, unless the room to push is new too.
+  std::vector<uint32_t> handled(static_cast<size_t>(cells) * 4, 0);
+  std::vector<char> handled_room(static_cast<size_t>(cells) * 4, 0);
+  for (size_t next = 0; next < queue.size(); ++next) {
+    const int p = queue[next];
+    queued[p] = 0;
+    for (int d = 0; d < 4; ++d) {
+      const int q = neighbour(p, d);
+      if (q < 0) continue;
+      if (empty[q]) set_robot(q);  // a move (after turns)
+      const int beyond = neighbour(q, d);
+      const bool push_room = beyond >= 0 && empty[beyond];
+      const size_t slot = static_cast<size_t>(p) * 4 + d;
+      size_t first = push_room && !handled_room[slot] ? 0 : handled[slot];
+      handled_room[slot] = push_room ? 1 : 0;
+      for (size_t k = first; k < boxes_at[q].size(); ++k) {
+        const int b = boxes_at[q][k];
+        // A light box is held as soon as the robot is next to it (below); from then on `common`
+        // covers everything its own pushes would give (it can be placed back where it stood and
+        // pushed from there), so its own cells stop growing.
+        if (push_room && !(light[b] && held[b])) {  // a push: the box to `beyond`, the robot into q, q empty
+          if (!own[b][beyond]) {
+            own[b][beyond] = 1;
+            boxes_at[beyond].push_back(b);
+            touch(beyond);
           }
-          if (light[b]) {  // a pick-up from the ground: q empty, the box held
-            set(empty, q, changed);
-            if (!held[b]) {
-              held[b] = 1;
-              any_held = changed = true;
-            }
-          }
+          set_empty(q);
+          set_robot(q);
         }
-        for (int b : lift_at[q]) {  // a pick-up from the heavy box under it
-          if (!held[b]) {
-            held[b] = 1;
-            any_held = changed = true;
-          }
+        if (light[b]) {  // a pick-up from the ground: q empty, the box held
+          set_empty(q);
+          hold(b);
         }
-        if (any_held) {
-          if (empty[q]) set(common, q, changed);  // a placement on the ground
-          if (common[q] && push_room) {           // a held box placed at q, then pushed
-            set(common, beyond, changed);
-            set(empty, q, changed);
-            set(robot, q, changed);
-          }
+      }
+      handled[slot] = static_cast<uint32_t>(boxes_at[q].size());
+      for (int b : lift_at[q]) hold(b);  // a pick-up from the heavy box under it
+      if (any_held) {
+        if (empty[q]) set_common(q);  // a placement on the ground
+        if (common[q] && push_room) {  // a held box placed at q, then pushed
+          set_common(beyond);
+          set_empty(q);
+          set_robot(q);
         }
       }
     }
