@@ -15,6 +15,7 @@
 #include "flax/deadline.hpp"
 #include "flax/errors.hpp"
 #include "flax/learn.hpp"
+#include "flax/mazenamo.hpp"
 #include "flax/methods.hpp"
 #include "flax/run_record.hpp"
 #include "flax/pddl.hpp"
@@ -106,6 +107,7 @@ struct PlanRun {
   MethodResult result;
   ValidationResult validation;
   double seconds = 0.0;
+  std::string proof;  // MazeNamo's box reachability proof, when it decided the call
 };
 
 PlanRun run_plan(const LiftedTask& task, const PlanArgs& args) {
@@ -140,6 +142,17 @@ PlanRun run_plan(const LiftedTask& task, const PlanArgs& args) {
   options.model = run.inputs.model ? &*run.inputs.model : nullptr;
   options.relaxation_rules = run.inputs.relaxation ? &*run.inputs.relaxation : nullptr;
   options.complementary_rules = run.inputs.complementary ? &*run.inputs.complementary : nullptr;
+  // As in `flax plan`: a MazeNamo maze that box reachability proves unsolvable is answered
+  // without grounding or searching (flax/mazenamo.hpp).
+  if (task.domain->name == "mazenamo") {
+    if (std::optional<std::string> proof = mazenamo::unsolvable_proof(task)) {
+      run.result.status = SearchStatus::kUnsolvable;
+      run.result.objects_total = task.num_objects();
+      run.proof = std::move(*proof);
+      run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      return run;
+    }
+  }
   run.result = run_method(task, options);
   if (run.result.status == SearchStatus::kSolved && run.result.plan) {
     // The methods layer validated the plan on the full task already; a wrong plan must never
@@ -260,7 +273,7 @@ py::dict plan_binding(const TaskHandle& handle, const PlanArgs& args) {
     if (result.status == SearchStatus::kUnsolvable) detail = step.detail;
   }
   d["steps"] = steps;
-  d["detail"] = py_text(detail);
+  d["detail"] = py_text(run.proof.empty() ? detail : run.proof);
   py::list final_objects;
   for (ObjectId o : result.final_objects) final_objects.append(py_text(task.object_names[o]));
   d["final_objects"] = final_objects;

@@ -66,6 +66,18 @@ class Generate(unittest.TestCase):
         self.assertEqual(from_text.plan, from_task.plan)
         self.assertEqual(maze.task().objects, flax.parse(DOMAIN, maze.pddl()).objects)
 
+    def test_a_blocked_maze_is_proved_unsolvable(self):
+        # Two heavy boxes block each other in the corridor to the goal: box reachability proves
+        # it (as `flax plan` does), without grounding or searching.
+        text = "#########\n#>.L.HHG#\n" + "#########\n" * 7
+        maze = mazenamo.parse_map(text)
+        for method in ("pure", "flax"):
+            r = flax.plan(maze.task(), method=method, time_limit=30)
+            self.assertIs(r.status, flax.Status.UNSOLVABLE, method)
+            self.assertEqual(r.exit_code, 11)
+            self.assertIn("box reachability: the goal cell (row 1, column 7)", r.detail)
+            self.assertEqual(r.steps, ())
+
 
 class Maps(unittest.TestCase):
     def test_load_from_every_form(self):
