@@ -138,8 +138,8 @@ Map map_from_task(const LiftedTask& task);
 // maze unsolvable: the reason names the goal cell and how many cells the robot can reach.
 // A worklist over the robot cells; at most 30 ms at 50x50 (16 ms on average), 4 ms at 30x30.
 std::optional<std::string> box_reachability_proof(const Map& map);
-// The same for a task, when it is a MazeNamo grid task (map_from_task() reads it); nothing
-// otherwise.
+// The same for a task, when it is a MazeNamo grid task (its domain is named mazenamo and
+// map_from_task() reads it); nothing otherwise, so any front end may call it on any task.
 std::optional<std::string> unsolvable_proof(const LiftedTask& task);
 
 // Reads any state of a MazeNamo task (e.g. from flax::simulate) as a map. Precomputes the

@@ -144,14 +144,12 @@ PlanRun run_plan(const LiftedTask& task, const PlanArgs& args) {
   options.complementary_rules = run.inputs.complementary ? &*run.inputs.complementary : nullptr;
   // As in `flax plan`: a MazeNamo maze that box reachability proves unsolvable is answered
   // without grounding or searching (flax/mazenamo.hpp).
-  if (task.domain->name == "mazenamo") {
-    if (std::optional<std::string> proof = mazenamo::unsolvable_proof(task)) {
-      run.result.status = SearchStatus::kUnsolvable;
-      run.result.objects_total = task.num_objects();
-      run.proof = std::move(*proof);
-      run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      return run;
-    }
+  if (std::optional<std::string> proof = mazenamo::unsolvable_proof(task)) {
+    run.result.status = SearchStatus::kUnsolvable;
+    run.result.objects_total = task.num_objects();
+    run.proof = std::move(*proof);
+    run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return run;
   }
   run.result = run_method(task, options);
   if (run.result.status == SearchStatus::kSolved && run.result.plan) {

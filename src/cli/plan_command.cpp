@@ -229,16 +229,14 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   // A MazeNamo maze whose goal box reachability puts out of the robot's reach is unsolvable,
   // whatever the method (flax/mazenamo.hpp): no grounding, no search (issue 19: 20x20 maze 25
   // of seed 19 ran to the end of its 60 s budget).
-  if (task.domain->name == "mazenamo") {
-    if (std::optional<std::string> proof = mazenamo::unsolvable_proof(task)) {
-      PlanOutcome proved;
-      proved.method = to_string(inputs.method);
-      proved.model = inputs.model_path;
-      proved.status = run_status(SearchStatus::kUnsolvable);
-      proved.exit_code = ExitCode::kUnsolvable;
-      proved.detail = std::move(*proof);
-      return proved;
-    }
+  if (std::optional<std::string> proof = mazenamo::unsolvable_proof(task)) {
+    PlanOutcome proved;
+    proved.method = to_string(inputs.method);
+    proved.model = inputs.model_path;
+    proved.status = run_status(SearchStatus::kUnsolvable);
+    proved.exit_code = ExitCode::kUnsolvable;
+    proved.detail = std::move(*proof);
+    return proved;
   }
   MethodOptions method_options;
   method_options.method = inputs.method;

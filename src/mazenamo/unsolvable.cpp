@@ -171,6 +171,7 @@ std::optional<std::string> box_reachability_proof(const Map& map) {
 }
 
 std::optional<std::string> unsolvable_proof(const LiftedTask& task) {
+  if (task.domain == nullptr || task.domain->name != "mazenamo") return std::nullopt;
   Map map;
   try {
     map = map_from_task(task);

@@ -32,6 +32,20 @@ std::set<std::string> operator_names(const GroundTask& g, const LiftedTask& t) {
   return names;
 }
 
+// A line a - b with c - d apart: the goal (at d) is unreachable from a.
+LiftedTask walled_line() {
+  return testing::task_from_text(R"(
+(define (domain line) (:requirements :strips)
+  (:predicates (at ?x) (link ?x ?y))
+  (:action go :parameters (?x ?y) :precondition (and (at ?x) (link ?x ?y))
+   :effect (and (at ?y) (not (at ?x)))))
+)", R"(
+(define (problem line-1) (:domain line) (:objects a b c d)
+  (:init (at a) (link a b) (link b a) (link c d))
+  (:goal (at d)))
+)");
+}
+
 TEST(PartialGrounding, CutTaskIsASubTaskOfTheFullOne) {
   const LiftedTask task = example("mazenamo_10x10.pddl");
   const GroundingResult full = ground(task);
@@ -217,16 +231,7 @@ TEST(PartialGrounding, LargerFactorsKeepMoreUntilNothingIsCut) {
 TEST(PartialGrounding, UnreachableGoalIsProvedOnTheFullExploration) {
   // The goal cell is walled in: the exploration never reaches it, runs to completion, and the
   // unsolvability is the full task's (not cut).
-  const LiftedTask task = testing::task_from_text(R"(
-(define (domain line) (:requirements :strips)
-  (:predicates (at ?x) (link ?x ?y))
-  (:action go :parameters (?x ?y) :precondition (and (at ?x) (link ?x ?y))
-   :effect (and (at ?y) (not (at ?x)))))
-)", R"(
-(define (problem line-1) (:domain line) (:objects a b c d)
-  (:init (at a) (link a b) (link b a) (link c d))
-  (:goal (at d)))
-)");
+  const LiftedTask task = walled_line();
   const GroundingResult g = ground_partial(task, {.bound_factor = 1.0, .full_below = 0});
   EXPECT_EQ(g.status, GroundingStatus::kUnsolvable);
   EXPECT_FALSE(g.stats.partial);
@@ -237,16 +242,7 @@ TEST(PartialGrounding, UnreachableGoalIsProvedOnTheFullExploration) {
 // grounding's own goal check answers, on solvable tasks and on tasks whose goal grounding proves
 // unreachable; it stops early on a reachable goal; an expired deadline gives no answer.
 TEST(PartialGrounding, GoalReachabilityWithoutInstancesAgreesWithGrounding) {
-  const LiftedTask line = testing::task_from_text(R"(
-(define (domain line) (:requirements :strips)
-  (:predicates (at ?x) (link ?x ?y))
-  (:action go :parameters (?x ?y) :precondition (and (at ?x) (link ?x ?y))
-   :effect (and (at ?y) (not (at ?x)))))
-)", R"(
-(define (problem line-1) (:domain line) (:objects a b c d)
-  (:init (at a) (link a b) (link b a) (link c d))
-  (:goal (at d)))
-)");
+  const LiftedTask line = walled_line();
   EXPECT_EQ(goal_reachable_in_relaxation(line), std::optional<bool>(false));
   EXPECT_EQ(goal_reachable_in_relaxation(line, Deadline::in_seconds(0)), std::nullopt);
 
