@@ -20,6 +20,31 @@ void BM_GenerateAndWrite15x15(benchmark::State& state) {
 }
 BENCHMARK(BM_GenerateAndWrite15x15)->Unit(benchmark::kMicrosecond);
 
+// The unsolvability proofs flax plan runs before grounding a MazeNamo task, over the first 20
+// mazes of `flax mazenamo generate --size N --seed 19` (the time is for all 20): box reachability
+// (argument 0), the gate boxes (1). Target: milliseconds a maze, small beside grounding.
+void BM_UnsolvableProofs(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  const bool gates = state.range(1) == 1;
+  std::vector<mazenamo::Map> maps;
+  for (uint64_t i = 0; i < 20; ++i) {
+    maps.push_back(mazenamo::generate({.size = size}, mazenamo::maze_seed(19, i)));
+  }
+  int proved = 0;
+  for (auto _ : state) {
+    proved = 0;
+    for (const mazenamo::Map& map : maps) {
+      if (gates ? mazenamo::gate_box_proof(map) : mazenamo::box_reachability_proof(map)) ++proved;
+    }
+    benchmark::DoNotOptimize(proved);
+  }
+  state.counters["proved"] = proved;
+}
+BENCHMARK(BM_UnsolvableProofs)
+    ->ArgsProduct({{20, 30, 50}, {0, 1}})
+    ->ArgNames({"size", "gates"})
+    ->Unit(benchmark::kMillisecond);
+
 // The example's 19 steps, then turns in place up to 50 steps.
 Plan fifty_steps(const LiftedTask& task) {
   Plan plan = load_plan(std::string(FLAX_SOURCE_DIR) + "/data/examples/mazenamo_10x10.plan", task);

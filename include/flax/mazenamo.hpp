@@ -138,8 +138,22 @@ Map map_from_task(const LiftedTask& task);
 // maze unsolvable: the reason names the goal cell and how many cells the robot can reach.
 // A worklist over the robot cells; at most 30 ms at 50x50 (16 ms on average), 4 ms at 30x30.
 std::optional<std::string> box_reachability_proof(const Map& map);
+// A second sound proof, for mazes where heavy boxes wall the robot or the goal in: keep only the
+// heavy boxes that border the goal's side of the maze (the cells reachable from the goal without
+// crossing a wall or a heavy box), or else those that border the robot's side, take every other
+// box away (a relaxation: every plan of the maze is a plan of the smaller one, a push of a box
+// taken away becoming a move), and search the smaller maze's states (robot cell and kept boxes'
+// cells) breadth-first to exhaustion. Nothing when the sides meet, when more than
+// `max_boxes` boxes border a side, when the search passes `max_states`, or when the robot
+// reaches the goal there. Milliseconds on 30x30 and 50x50 mazes (docs/mazenamo.md).
+struct GateProofLimits {
+  int max_boxes = 16;
+  size_t max_states = 50000;
+};
+std::optional<std::string> gate_box_proof(const Map& map, const GateProofLimits& limits = {});
 // The same for a task, when it is a MazeNamo grid task (its domain is named mazenamo and
-// map_from_task() reads it); nothing otherwise, so any front end may call it on any task.
+// map_from_task() reads it): box reachability, then the gate boxes; nothing otherwise, so any
+// front end may call it on any task.
 std::optional<std::string> unsolvable_proof(const LiftedTask& task);
 
 // Reads any state of a MazeNamo task (e.g. from flax::simulate) as a map. Precomputes the

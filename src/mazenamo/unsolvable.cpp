@@ -1,8 +1,11 @@
-// box_reachability_proof(), unsolvable_proof(): a sound proof that a MazeNamo maze cannot be
-// solved (contract in include/flax/mazenamo.hpp; the same rules as scripts/mazenamo-unsolvable.py).
+// box_reachability_proof(), gate_box_proof(), unsolvable_proof(): sound proofs that a MazeNamo
+// maze cannot be solved (contracts in include/flax/mazenamo.hpp; box reachability follows the
+// rules of scripts/mazenamo-unsolvable.py).
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <fmt/format.h>
@@ -12,20 +15,45 @@
 
 namespace flax::mazenamo {
 
+namespace {
+
+// The neighbour of `cell` in direction d (up, right, down, left) on an n x n grid, or -1 off it.
+int step(int n, int cell, int d) {
+  const int row = cell / n, col = cell % n;
+  switch (d) {
+    case 0: return row > 0 ? cell - n : -1;
+    case 1: return col + 1 < n ? cell + 1 : -1;
+    case 2: return row + 1 < n ? cell + n : -1;
+    default: return col > 0 ? cell - 1 : -1;
+  }
+}
+
+bool is_heavy(Terrain t) { return t == Terrain::kHeavy || t == Terrain::kLightOnHeavy; }
+
+// The cells reachable from `from` over cells that are neither walls nor heavy boxes.
+std::vector<char> component_without_heavy(const Map& map, int from) {
+  const int n = map.size;
+  std::vector<char> seen(static_cast<size_t>(n) * n, 0);
+  std::vector<int> queue{from};
+  seen[from] = 1;
+  for (size_t next = 0; next < queue.size(); ++next) {
+    for (int d = 0; d < 4; ++d) {
+      const int q = step(n, queue[next], d);
+      if (q < 0 || seen[q] || map.cells[q] == Terrain::kWall || is_heavy(map.cells[q])) continue;
+      seen[q] = 1;
+      queue.push_back(q);
+    }
+  }
+  return seen;
+}
+
+}  // namespace
+
 std::optional<std::string> box_reachability_proof(const Map& map) {
   const int n = map.size;
   const int cells = n * n;
   if (n <= 0 || static_cast<int>(map.cells.size()) != cells) return std::nullopt;
-  // The neighbour of `cell` in direction d (up, right, down, left), or -1 off the grid.
-  auto neighbour = [n](int cell, int d) {
-    const int row = cell / n, col = cell % n;
-    switch (d) {
-      case 0: return row > 0 ? cell - n : -1;
-      case 1: return col + 1 < n ? cell + 1 : -1;
-      case 2: return row + 1 < n ? cell + n : -1;
-      default: return col > 0 ? cell - 1 : -1;
-    }
-  };
+  auto neighbour = [n](int cell, int d) { return step(n, cell, d); };
   std::vector<char> robot(cells, 0), empty(cells, 0), common(cells, 0);
   // Boxes: own[b] = the cells box b can stand on, on the ground, other than by being placed
   // (the held boxes share `common`, the cells a held box can be placed on or pushed to from
@@ -170,6 +198,113 @@ std::optional<std::string> box_reachability_proof(const Map& map) {
       map.row(map.goal), map.col(map.goal), reachable);
 }
 
+
+std::optional<std::string> gate_box_proof(const Map& map, const GateProofLimits& limits) {
+  const int n = map.size;
+  const int cells = n * n;
+  if (n <= 0 || n > 255 || static_cast<int>(map.cells.size()) != cells) return std::nullopt;
+  const std::vector<char> goal_side = component_without_heavy(map, map.goal);
+  if (goal_side[map.robot]) return std::nullopt;  // nothing heavy stands between them
+  const std::vector<char> robot_side = component_without_heavy(map, map.robot);
+  // Two candidate sets of kept boxes: the heavy boxes bordering the goal's side, then those
+  // bordering the robot's. Any subset is sound; these are the ones that can wall a side in.
+  for (const std::vector<char>* side : {&goal_side, &robot_side}) {
+    std::vector<int> gates;
+    std::vector<char> is_gate(cells, 0);
+    for (int c = 0; c < cells; ++c) {
+      if (!(*side)[c]) continue;
+      for (int d = 0; d < 4; ++d) {
+        const int q = step(n, c, d);
+        if (q >= 0 && is_heavy(map.cells[q]) && !is_gate[q]) {
+          is_gate[q] = 1;
+          gates.push_back(q);
+        }
+      }
+    }
+    if (gates.empty() || static_cast<int>(gates.size()) > limits.max_boxes) continue;
+    std::sort(gates.begin(), gates.end());
+    // Breadth-first over (robot cell, sorted kept-box cells) in the reduced maze: walls stay,
+    // the kept boxes can be pushed (turns, the hand and the held box no longer matter), every
+    // other cell is floor. A state is its cells as 16-bit numbers, stored exactly (a hash
+    // collision would skip a state and could prove a solvable maze unsolvable).
+    const size_t k = gates.size();
+    auto key_of = [](int robot, const std::vector<int>& boxes) {
+      std::string key;
+      key.reserve(2 * (boxes.size() + 1));
+      auto put = [&key](int cell) {
+        key.push_back(static_cast<char>(cell & 0xff));
+        key.push_back(static_cast<char>(cell >> 8));
+      };
+      put(robot);
+      for (int b : boxes) put(b);
+      return key;
+    };
+    auto cell_at = [](const std::string& key, size_t i) {
+      return static_cast<int>(static_cast<unsigned char>(key[2 * i])) |
+             (static_cast<int>(static_cast<unsigned char>(key[2 * i + 1])) << 8);
+    };
+    std::unordered_set<std::string> seen;
+    std::vector<std::string> queue;
+    queue.push_back(key_of(map.robot, gates));
+    seen.insert(queue.back());
+    bool reached = false, capped = false;
+    std::vector<int> boxes(k);
+    for (size_t next = 0; next < queue.size() && !reached && !capped; ++next) {
+      const std::string state = queue[next];
+      const int robot = cell_at(state, 0);
+      if (robot == map.goal) {
+        reached = true;
+        break;
+      }
+      for (size_t i = 0; i < k; ++i) boxes[i] = cell_at(state, i + 1);
+      auto box_at = [&boxes](int cell) {
+        auto it = std::lower_bound(boxes.begin(), boxes.end(), cell);
+        return it != boxes.end() && *it == cell ? static_cast<int>(it - boxes.begin()) : -1;
+      };
+      for (int d = 0; d < 4; ++d) {
+        const int q = step(n, robot, d);
+        if (q < 0 || map.cells[q] == Terrain::kWall) continue;
+        std::string successor;
+        const int b = box_at(q);
+        if (b < 0) {
+          successor = state;
+          successor[0] = static_cast<char>(q & 0xff);
+          successor[1] = static_cast<char>(q >> 8);
+        } else {
+          const int beyond = step(n, q, d);
+          if (beyond < 0 || map.cells[beyond] == Terrain::kWall || box_at(beyond) >= 0) continue;
+          std::vector<int> moved = boxes;
+          moved[b] = beyond;
+          std::sort(moved.begin(), moved.end());
+          successor = key_of(q, moved);
+        }
+        if (seen.insert(successor).second) {
+          if (seen.size() > limits.max_states) {
+            capped = true;
+            break;
+          }
+          queue.push_back(std::move(successor));
+        }
+      }
+    }
+    if (reached || capped) continue;
+    std::string where;
+    for (size_t i = 0; i < k && i < 4; ++i) {
+      where += fmt::format("{}(row {}, column {})", i == 0 ? "" : ", ", map.row(gates[i]),
+                           map.col(gates[i]));
+    }
+    if (k > 4) where += fmt::format(" and {} more", k - 4);
+    const char* side_name = side == &goal_side ? "goal's" : "robot's";
+    return fmt::format(
+        "gate boxes: with every light box taken away and every heavy box but {} {} side of the "
+        "maze, at {}, the robot still cannot reach the goal cell (row {}, column {}); all {} "
+        "states of that smaller maze were searched",
+        k == 1 ? std::string("the one that borders the") : fmt::format("the {} that border the", k),
+        side_name, where, map.row(map.goal), map.col(map.goal), seen.size());
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> unsolvable_proof(const LiftedTask& task) {
   if (task.domain == nullptr || task.domain->name != "mazenamo") return std::nullopt;
   Map map;
@@ -178,7 +313,8 @@ std::optional<std::string> unsolvable_proof(const LiftedTask& task) {
   } catch (const FlaxError&) {
     return std::nullopt;  // not a MazeNamo grid task
   }
-  return box_reachability_proof(map);
+  if (std::optional<std::string> proof = box_reachability_proof(map)) return proof;
+  return gate_box_proof(map);
 }
 
 }  // namespace flax::mazenamo

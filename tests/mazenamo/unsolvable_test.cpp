@@ -1,5 +1,7 @@
 // box_reachability_proof(): proves unsolvable the mazes whose goal the robot can never reach, where
 // the delete relaxation of the PDDL task cannot, and proves nothing of a solvable maze.
+// gate_box_proof(): proves the goal rooms whose heavy door box can only be pushed the wrong way,
+// which box reachability cannot (tests/methods/grounding_test.cpp: blind search agrees).
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -62,6 +64,45 @@ TEST(BoxReachability, ProvesNothingOfSolvableMazes) {
   // A task that is not a MazeNamo grid: nothing.
   const std::string ipc = FLAX_TEST_DATA_DIR "/ipc/gripper/";
   EXPECT_EQ(unsolvable_proof(load_task(ipc + "domain.pddl", ipc + "prob01.pddl")), std::nullopt);
+}
+
+// A goal room on row 1 whose only way in is the shaft at column 7, from the corridor on row 4; the
+// heavy box at (3, 7) stands in the shaft. Pushed up it ends at the shaft's top, (1, 7), in the
+// doorway: the robot behind it at (2, 7) has walls on both sides.
+const char* const kDoorPushedShut =
+    "#########\n"
+    "#G......#\n"
+    "#######.#\n"
+    "#######H#\n"
+    "#>......#\n";
+
+TEST(GateBoxes, ProveAGoalRoomWhoseDoorBoxCanOnlyBePushedIntoTheDoorway) {
+  const Map map = parse_map_text(padded(kDoorPushedShut, 9), "<door>");
+  // Box reachability cannot tell: (1, 7) was empty once, and the robot reaches (2, 7) once the box
+  // has gone up, so its rules let the robot step into the doorway.
+  EXPECT_EQ(box_reachability_proof(map), std::nullopt);
+  const std::optional<std::string> proof = gate_box_proof(map);
+  ASSERT_TRUE(proof.has_value());
+  EXPECT_NE(proof->find("the one that borders the goal's side"), std::string::npos) << *proof;
+  EXPECT_NE(proof->find("(row 3, column 7)"), std::string::npos) << *proof;
+  EXPECT_NE(proof->find("goal cell (row 1, column 1)"), std::string::npos) << *proof;
+  EXPECT_EQ(unsolvable_proof(task_from_map(map)), proof);
+  // Its limits: no box may be kept, or too few states may be searched: no proof.
+  EXPECT_EQ(gate_box_proof(map, {.max_boxes = 0, .max_states = 50000}), std::nullopt);
+  EXPECT_EQ(gate_box_proof(map, {.max_boxes = 16, .max_states = 10}), std::nullopt);
+}
+
+TEST(GateBoxes, ProveNothingWhereTheDoorBoxCanBePushedPastTheDoorway) {
+  // The same room one row lower: the box pushed to the shaft's top now clears the doorway.
+  const Map map = parse_map_text(
+      padded("#########\n#######.#\n#G......#\n#######H#\n#>......#\n", 9), "<open door>");
+  EXPECT_EQ(gate_box_proof(map), std::nullopt);
+  EXPECT_EQ(unsolvable_proof(task_from_map(map)), std::nullopt);
+  // The shipped examples are solvable: no proof.
+  const std::string dir = std::string(FLAX_SOURCE_DIR) + "/data/examples/";
+  for (const char* name : {"mazenamo_10x10.map", "mazenamo_15x15.map"}) {
+    EXPECT_EQ(gate_box_proof(load_map(dir + name)), std::nullopt) << name;
+  }
 }
 
 }  // namespace

@@ -191,6 +191,33 @@ TEST(PartialSolve, BoxReachabilityProvesWhatTheDeleteRelaxationCannot) {
   EXPECT_TRUE(mazenamo::unsolvable_proof(task).has_value());
 }
 
+// The gate boxes' proof (mazenamo::gate_box_proof) is sound: on small random mazes with many heavy
+// boxes, every maze it proves unsolvable is proved so by blind A* over the whole task, and it does
+// prove some (the test would fail if it proved nothing, or a solvable maze).
+TEST(PartialSolve, EveryGateBoxProofIsConfirmedByBlindSearchOnSmallRandomMazes) {
+  mazenamo::GeneratorOptions options;
+  options.size = 6;
+  options.wall_ppm = 150000;
+  options.heavy_ppm = 300000;
+  options.light_ppm = 100000;
+  int proved = 0;
+  for (uint64_t seed = 0; seed < 3000 && proved < 8; ++seed) {
+    const mazenamo::Map map = mazenamo::generate(options, mazenamo::maze_seed(7, seed));
+    if (mazenamo::box_reachability_proof(map)) continue;  // only what box reachability misses
+    const std::optional<std::string> proof = mazenamo::gate_box_proof(map);
+    if (!proof) continue;
+    ++proved;
+    const LiftedTask task = mazenamo::task_from_map(map);
+    SearchOptions blind = within(120);
+    blind.engine = "astar-blind";
+    blind.node_limit = 3'000'000;
+    EXPECT_EQ(solve(task, blind).status, SearchStatus::kUnsolvable)
+        << "seed " << seed << ": " << *proof << "\n"
+        << mazenamo::map_to_text(map);
+  }
+  EXPECT_GE(proved, 4);
+}
+
 // The memory cap in solve(): a capped round is the last one; below what the goal needs the
 // attempt ends at once with the memory limit (not "unsolvable": nothing was proved); a memory
 // limit of the search lowers the cap; with room for a plan the capped round solves the task.
