@@ -58,6 +58,8 @@ struct StepReport;
 inline constexpr int64_t kDefaultProbeNodes = 3000;
 // MethodOptions::cut_step1_fraction's default, likewise.
 inline constexpr double kDefaultCutStep1Fraction = 1.0 / 12.0;
+// MethodOptions::last_step_round_share's default, likewise.
+inline constexpr double kDefaultLastStepRoundShare = 0.15;
 
 struct MethodOptions {
   Method method = Method::kFlax;
@@ -172,6 +174,9 @@ struct MethodOptions {
   // at 1,118 MB (the search's tables grow past the bound before the next check, and the second
   // engine starts on what the first left).
   int64_t last_step_search_memory_mb = 600;
+  // The share of the time left that each cut round of the last steps gets before the next,
+  // bigger round (GroundingPolicy::round_share for those steps; docs/grounding.md).
+  double last_step_round_share = kDefaultLastStepRoundShare;
 };
 
 // One planning attempt (one solve()), in the order they ran. AddedObject and StepKind are the

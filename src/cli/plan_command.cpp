@@ -65,6 +65,7 @@ struct PlanOptions {
   int64_t probe_nodes = kDefaultProbeNodes;  // flax's probe of the full task; 0: none
   double full_probe_fraction = 0.0;  // the full task before the last pruned step; 0: none
   double cut_step1_fraction = kDefaultCutStep1Fraction;  // step 1 on large tasks
+  double last_step_round_share = kDefaultLastStepRoundShare;  // last steps' cut rounds
   // When the full task runs beside the last pruned step: "after" or "alongside"; empty: the
   // domain's default (DomainDefaults::full_task_alongside: alongside for flax on SokomindPlus).
   std::string full_task;
@@ -250,6 +251,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.probe_nodes = options.probe_nodes;
   method_options.full_probe_fraction = options.full_probe_fraction;
   method_options.cut_step1_fraction = options.cut_step1_fraction;
+  method_options.last_step_round_share = options.last_step_round_share;
   method_options.full_task_alongside = full_task_alongside(options, inputs);
   method_options.full_task_from_step1 = full_task_from_step1(options, inputs);
   method_options.full_task_weight =
@@ -696,6 +698,11 @@ std::function<int()> setup(CLI::App& app) {
                  "than 1,000 objects, or once a PLOI attempt's task was too big to ground whole "
                  "(default 1/12; 1/6 or more: the paper's B/6 everywhere; docs/grounding.md)")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--last-round-share", options->last_step_round_share,
+                 "the last steps (complement, enhanced, fallback) of a task too big to ground "
+                 "whole: the share of the time left each cut round gets before the next, bigger "
+                 "one (default: see docs/grounding.md)")
+      ->check(CLI::Range(0.01, 1.0));
   app.add_option("--full-task", options->full_task,
                  "with fallback, when the full task runs beside a method's pruned steps: after "
                  "the last one (at 3/4 of the budget), alongside it (taking turns on one core "

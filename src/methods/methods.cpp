@@ -412,6 +412,7 @@ class MethodRun {
     if (focus_steps_ && policy.cut_search_memory_mb <= 0) {
       policy.cut_search_memory_mb = options_.last_step_search_memory_mb;
     }
+    if (focus_steps_) policy.round_share = options_.last_step_round_share;
     return policy;
   }
 

@@ -113,6 +113,9 @@ TEST_F(DomainsCli, PlanRunsTheFullTaskAlongsideOnSokomindPlusOnlyByDefault) {
   const Result bad_weight = flax("plan " + domain + " " + task + " --full-task-weight 0");
   EXPECT_EQ(bad_weight.code, 2) << bad_weight.err;
   EXPECT_NE(bad_weight.err.find("--full-task-weight"), std::string::npos) << bad_weight.err;
+  const Result bad_share = flax("plan " + domain + " " + task + " --last-round-share 0");
+  EXPECT_EQ(bad_share.code, 2) << bad_share.err;
+  EXPECT_NE(bad_share.err.find("--last-round-share"), std::string::npos) << bad_share.err;
 
   const std::string maze_domain = quote(source("data/domains/mazenamo.pddl"));
   const std::string maze = quote(source("data/examples/mazenamo_10x10.pddl"));

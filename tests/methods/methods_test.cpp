@@ -653,6 +653,7 @@ TEST(Methods, PaperFaithfulStepBoundaries) {
 TEST(Methods, LargeTaskGetsAShorterStep1) {
   const MethodOptions defaults;
   EXPECT_DOUBLE_EQ(defaults.cut_step1_fraction, 1.0 / 12.0);
+  EXPECT_DOUBLE_EQ(defaults.last_step_round_share, 0.15);  // the last steps' cut rounds
   EXPECT_EQ(defaults.large_task_objects, 1000);
   LiftedTask task = expert_task_0();
   ASSERT_LT(task.num_objects(), 1000);
