@@ -109,6 +109,17 @@ struct MethodOptions {
   // for flax on the domains whose DomainDefaults say so (SokomindPlus). Each side grounds its
   // own task (no reuse_grounding).
   bool full_task_alongside = false;
+  // The same, only on a task of more than full_task_alongside_above and at most
+  // full_task_alongside_up_to objects; above 0: never (the default). MazeNamo's DomainDefaults
+  // set 1,000 to 2,000 for flax: on 30x30 mazes (about 1,350 objects) the full task beside the
+  // complement found the plans the complement missed (#40 16.3 -> 6.1 s, #49 45.1 -> 6.4 s;
+  // 30x30's WPT 11.4 -> 8.3 %). On 50x50 mazes (about 3,700) the full task's cut rounds ground a
+  // million operators at a time within one turn (turns change hands only at expansions), the
+  // complement starved (#16: solved in 16 s after, lost alongside) and the WPT did not move
+  // (14.0 / 13.9 %). 10x10-20x20 tasks (at most 631 objects) keep the full task after the last
+  // step (docs/methods.md, "The full task alongside").
+  int64_t full_task_alongside_above = 0;
+  int64_t full_task_alongside_up_to = 0;
   int64_t alongside_quantum = 1000;
   // With full_task_alongside: the full task from step 1 on (after flax's probe), beside the whole
   // pipeline, not only its last pruned step; the pipeline's steps keep their boundaries, and its
@@ -238,6 +249,8 @@ struct DomainDefaults {
   bool full_task_from_step1 = false;
   double full_task_weight = 1.0;  // MethodOptions::full_task_weight
   double full_task_weight_step1 = 1.0;
+  int64_t full_task_alongside_above = 0;  // MethodOptions::full_task_alongside_above
+  int64_t full_task_alongside_up_to = 0;  // and full_task_alongside_up_to
 };
 
 // MazeNamo, SokomindPlus and DifficultLogistics (whose relaxation rules are Flax's corrected
@@ -283,6 +296,8 @@ struct MethodInputs {
   // unless their user set the option.
   bool full_task_alongside = false;
   bool full_task_from_step1 = false;
+  int64_t full_task_alongside_above = 0;
+  int64_t full_task_alongside_up_to = 0;
   double full_task_weight = 1.0;
   double full_task_weight_step1 = 1.0;
   std::optional<RelaxationRules> relaxation;

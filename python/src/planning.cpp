@@ -135,6 +135,9 @@ PlanRun run_plan(const LiftedTask& task, const PlanArgs& args) {
   // An explicit full_task wins, as `flax plan --full-task` does.
   options.full_task_alongside =
       args.full_task.empty() ? run.inputs.full_task_alongside : args.full_task != "after";
+  options.full_task_alongside_above =
+      args.full_task.empty() ? run.inputs.full_task_alongside_above : 0;
+  options.full_task_alongside_up_to = run.inputs.full_task_alongside_up_to;
   options.full_task_from_step1 =
       args.full_task.empty() ? run.inputs.full_task_from_step1 : args.full_task == "throughout";
   options.full_task_weight = run.inputs.full_task_weight;  // the domain's (1 but on SokomindPlus)

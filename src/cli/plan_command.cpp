@@ -253,6 +253,10 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.cut_step1_fraction = options.cut_step1_fraction;
   method_options.last_step_round_share = options.last_step_round_share;
   method_options.full_task_alongside = full_task_alongside(options, inputs);
+  // The domain's size rule applies unless --full-task says where the full task runs.
+  method_options.full_task_alongside_above =
+      options.full_task.empty() ? inputs.full_task_alongside_above : 0;
+  method_options.full_task_alongside_up_to = inputs.full_task_alongside_up_to;
   method_options.full_task_from_step1 = full_task_from_step1(options, inputs);
   method_options.full_task_weight =
       options.full_task_weight > 0 ? options.full_task_weight : inputs.full_task_weight;

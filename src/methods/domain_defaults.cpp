@@ -25,8 +25,11 @@ std::string lower(std::string text) {
 
 const std::vector<DomainDefaults>& shipped_domains() {
   static const std::vector<DomainDefaults> domains = {
+      // The full task alongside the last pruned step on a maze of 1,001-2,000 objects (30x30):
+      // there the complement missed plans that the full task found in seconds
+      // (MethodOptions::full_task_alongside_above; docs/methods.md, eleventh session).
       {"mazenamo", "MazeNamo", "rules/mazenamo_relaxation_rules_1.json",
-       "rules/mazenamo_complementary_rules.json", false, false},
+       "rules/mazenamo_complementary_rules.json", false, false, 1.0, 1.0, 1000, 2000},
       // The full task alongside the pipeline from step 1 on: a pruned grid where a clutter box
       // became a wall on a goal box's way is unsolvable without a proof in reach, and PLOI's last
       // attempt (until B/6) and step 3 (until 3B/4) would search it while the full task often
@@ -128,6 +131,10 @@ MethodInputs locate_method_inputs(const MethodRequest& request, const Domain& do
   const Method method = inputs.method;
   inputs.full_task_alongside = method == Method::kFlax && defaults.full_task_alongside;
   inputs.full_task_from_step1 = inputs.full_task_alongside && defaults.full_task_from_step1;
+  inputs.full_task_alongside_above =
+      method == Method::kFlax ? defaults.full_task_alongside_above : 0;
+  inputs.full_task_alongside_up_to =
+      method == Method::kFlax ? defaults.full_task_alongside_up_to : 0;
   inputs.full_task_weight = inputs.full_task_from_step1 ? defaults.full_task_weight : 1.0;
   inputs.full_task_weight_step1 =
       inputs.full_task_from_step1 ? defaults.full_task_weight_step1 : 1.0;

@@ -648,7 +648,12 @@ class MethodRun {
       attempt(step, objects, deadline, std::move(added), std::nullopt);
       return;
     }
-    if (options_.fallback && pruned && options_.full_task_alongside) {
+    const bool alongside_here =
+        options_.full_task_alongside ||
+        (options_.full_task_alongside_above > 0 &&
+         task_.num_objects() > options_.full_task_alongside_above &&
+         task_.num_objects() <= options_.full_task_alongside_up_to);
+    if (options_.fallback && pruned && alongside_here) {
       alongside(step, objects, deadline, std::move(added));
       return;
     }

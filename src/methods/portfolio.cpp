@@ -84,6 +84,7 @@ std::vector<PortfolioMember> portfolio_members(const MethodOptions& chosen, int 
     for (PortfolioMember& member : members) {
       member.options.probe_nodes = 0;
       member.options.full_task_alongside = false;
+      member.options.full_task_alongside_above = 0;
     }
   }
   // The virtual clock needs each member's work to be the same on every run. The exhaustive

@@ -170,6 +170,10 @@ TEST(DomainDefaults, OnlySokomindPlusRunsTheFullTaskAlongsideFlaxsLastPrunedStep
       EXPECT_EQ(inputs.full_task_from_step1, soko && std::string(method) == "flax") << method;
       EXPECT_EQ(inputs.full_task_weight, soko && std::string(method) == "flax" ? 4.0 : 1.0)
           << method;
+      // MazeNamo's size rule: alongside the last pruned step above 1,000 objects, flax only.
+      const bool maze_flax = std::string(name) == "mazenamo" && std::string(method) == "flax";
+      EXPECT_EQ(inputs.full_task_alongside_above, maze_flax ? 1000 : 0) << method;
+      EXPECT_EQ(inputs.full_task_alongside_up_to, maze_flax ? 2000 : 0) << method;
     }
   }
 }

@@ -346,6 +346,26 @@ TEST(Methods, FullTaskAlongsideTakesTurnsWithTheLastPrunedStep) {
   ASSERT_TRUE(again.plan.has_value());
   EXPECT_EQ(again.plan->steps.size(), turns.plan->steps.size());
 
+  // The size rule (MethodOptions::full_task_alongside_above) does the same on a task of more
+  // objects than its bound, and nothing on one of at most that many.
+  MethodOptions by_size = options;
+  by_size.full_task_alongside = false;
+  by_size.full_task_alongside_above = task.num_objects() - 1;
+  by_size.full_task_alongside_up_to = task.num_objects();
+  MethodResult sized = run_method(task, by_size);
+  ASSERT_EQ(sized.steps.size(), 2u);
+  EXPECT_EQ(sized.steps[1].step, StepKind::kFallback);
+  EXPECT_EQ(sized.steps[0].search.expansions, pruned.search.expansions);
+  EXPECT_EQ(sized.steps[1].search.expansions, full.search.expansions);
+  for (const auto& [above, up_to] : {std::pair{task.num_objects(), task.num_objects() + 1},
+                                      std::pair{task.num_objects() - 2, task.num_objects() - 1}}) {
+    by_size.full_task_alongside_above = above;  // too few objects, then too many
+    by_size.full_task_alongside_up_to = up_to;
+    MethodResult outside = run_method(task, by_size);
+    ASSERT_EQ(outside.steps.size(), 1u);
+    EXPECT_EQ(outside.steps[0].search.expansions, pruned_expansions);
+  }
+
   // A turn long enough for the complement: it solves in its first turn, the full task never
   // starts (and is not recorded).
   options.alongside_quantum = 1000000;
@@ -508,6 +528,13 @@ TEST(Methods, FullTaskAlongsideIsOffInAPortfolioWithAPureMember) {
   EXPECT_TRUE(alone[0].options.full_task_alongside);
   for (const PortfolioMember& member : portfolio_members(chosen, 2)) {
     EXPECT_FALSE(member.options.full_task_alongside) << member.name;
+  }
+  chosen.full_task_alongside = false;
+  chosen.full_task_alongside_above = 10;  // the size rule likewise
+  chosen.full_task_alongside_up_to = 1000;
+  EXPECT_EQ(portfolio_members(chosen, 1)[0].options.full_task_alongside_above, 10);
+  for (const PortfolioMember& member : portfolio_members(chosen, 2)) {
+    EXPECT_EQ(member.options.full_task_alongside_above, 0) << member.name;
   }
 }
 
