@@ -67,7 +67,8 @@ struct PlanOptions {
   double cut_step1_fraction = kDefaultCutStep1Fraction;  // step 1 on large tasks
   double last_step_round_share = kDefaultLastStepRoundShare;  // last steps' cut rounds
   // When the full task runs beside the last pruned step: "after" or "alongside"; empty: the
-  // domain's default (DomainDefaults::full_task_alongside: alongside for flax on SokomindPlus).
+  // domain's default (DomainDefaults::full_task_alongside: throughout for flax on SokomindPlus;
+  // full_task_alongside_above/up_to: alongside on MazeNamo mazes of 1,001-2,000 objects).
   std::string full_task;
   // With the full task throughout: its turns after a fruitless step 1, in the pipeline's
   // (MethodOptions::full_task_weight); 0: the domain's default.
@@ -711,8 +712,8 @@ std::function<int()> setup(CLI::App& app) {
                  "with fallback, when the full task runs beside a method's pruned steps: after "
                  "the last one (at 3/4 of the budget), alongside it (taking turns on one core "
                  "from that step's start) or throughout (alongside from step 1 on); default: "
-                 "the domain's (alongside for flax on SokomindPlus, after elsewhere; "
-                 "docs/methods.md)")
+                 "the domain's (throughout for flax on SokomindPlus, alongside on MazeNamo "
+                 "mazes of 1,001-2,000 objects, after elsewhere; docs/methods.md)")
       ->check(CLI::IsMember({"after", "alongside", "throughout"}));
   app.add_option("--full-task-weight", options->full_task_weight,
                  "with the full task throughout: once step 1 has ended without a plan, the "
