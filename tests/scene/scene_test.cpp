@@ -517,16 +517,17 @@ TEST(SceneGenerator, WarehousesAreValidDeterministicAndSized) {
     EXPECT_EQ(scene_to_json(a), scene_to_json(b));
     Scene back = parse_scene(scene_to_json(a), "generated");
     EXPECT_EQ(scene_to_json(back), scene_to_json(a));
-    int racks = 0, light = 0, heavy = 0, stacked = 0;
+    int racks = 0, light = 0, heavy = 0, stacked_heavy = 0;
     for (const FixedObstacle& f : a.fixed) racks += f.kind == FixedKind::kRack;
     for (const MovableObstacle& m : a.movable) {
       light += m.box_class == BoxClass::kLight;
       heavy += m.box_class == BoxClass::kHeavy;
-      stacked += !m.on.empty();
+      stacked_heavy += !m.on.empty() && m.box_class == BoxClass::kHeavy;
     }
     EXPECT_GT(racks, 0) << size;
     EXPECT_GT(light, 0) << size;
     EXPECT_GT(heavy, 0) << size;
+    EXPECT_EQ(stacked_heavy, 0) << size;  // only light boxes are ever stacked
     EXPECT_DOUBLE_EQ(a.bounds_max.x, size);
   }
   EXPECT_NE(scene_to_json(warehouse(12, 1)), scene_to_json(warehouse(12, 2)));
