@@ -53,7 +53,6 @@ std::optional<std::string> box_reachability_proof(const Map& map) {
   const int n = map.size;
   const int cells = n * n;
   if (n <= 0 || static_cast<int>(map.cells.size()) != cells) return std::nullopt;
-  auto neighbour = [n](int cell, int d) { return step(n, cell, d); };
   std::vector<char> robot(cells, 0), empty(cells, 0), common(cells, 0);
   // Boxes: own[b] = the cells box b can stand on, on the ground, other than by being placed
   // (the held boxes share `common`, the cells a held box can be placed on or pushed to from
@@ -104,9 +103,9 @@ std::optional<std::string> box_reachability_proof(const Map& map) {
   };
   auto touch = [&](int cell) {
     for (int d = 0; d < 4; ++d) {
-      const int back = neighbour(cell, (d + 2) % 4);
+      const int back = step(n, cell, (d + 2) % 4);
       enqueue(back);
-      if (back >= 0) enqueue(neighbour(back, (d + 2) % 4));
+      if (back >= 0) enqueue(step(n, back, (d + 2) % 4));
     }
   };
   auto set_empty = [&](int cell) {
@@ -150,10 +149,10 @@ std::optional<std::string> box_reachability_proof(const Map& map) {
     const int p = queue[next];
     queued[p] = 0;
     for (int d = 0; d < 4; ++d) {
-      const int q = neighbour(p, d);
+      const int q = step(n, p, d);
       if (q < 0) continue;
       if (empty[q]) set_robot(q);  // a move (after turns)
-      const int beyond = neighbour(q, d);
+      const int beyond = step(n, q, d);
       const bool push_room = beyond >= 0 && empty[beyond];
       const size_t slot = static_cast<size_t>(p) * 4 + d;
       size_t first = push_room && !handled_room[slot] ? 0 : handled[slot];
@@ -197,7 +196,6 @@ std::optional<std::string> box_reachability_proof(const Map& map) {
       "can ever stand on",
       map.row(map.goal), map.col(map.goal), reachable);
 }
-
 
 std::optional<std::string> gate_box_proof(const Map& map, const GateProofLimits& limits) {
   const int n = map.size;
@@ -249,7 +247,7 @@ std::optional<std::string> gate_box_proof(const Map& map, const GateProofLimits&
     seen.insert(queue.back());
     bool reached = false, capped = false;
     std::vector<int> boxes(k);
-    for (size_t next = 0; next < queue.size() && !reached && !capped; ++next) {
+    for (size_t next = 0; next < queue.size() && !capped; ++next) {
       const std::string state = queue[next];
       const int robot = cell_at(state, 0);
       if (robot == map.goal) {

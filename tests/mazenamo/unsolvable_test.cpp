@@ -9,6 +9,7 @@
 
 #include "flax/mazenamo.hpp"
 #include "flax/pddl.hpp"
+#include "mazenamo_maps.hpp"
 
 namespace flax::mazenamo {
 namespace {
@@ -36,18 +37,7 @@ TEST(BoxReachability, ProvesAGoalBehindTwoHeavyBoxesInACorridor) {
 }
 
 TEST(BoxReachability, ProvesAWalledInGoal) {
-  const Map map = parse_map_text(
-      "##########\n"
-      "#>.H....##\n"
-      "######L###\n"
-      "#G#..L...#\n"
-      "####.#H#.#\n"
-      "#.#..#..L#\n"
-      "#.H.##.#.#\n"
-      "#...#..#.#\n"
-      "#L#...H..#\n"
-      "##########\n",
-      "<walled>");
+  const Map map = parse_map_text(test_maps::kWalledGoal10x10, "<walled>");
   EXPECT_TRUE(box_reachability_proof(map).has_value());
 }
 

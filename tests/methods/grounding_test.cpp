@@ -14,6 +14,7 @@
 #include "flax/pddl.hpp"
 #include "flax/rules.hpp"
 #include "flax/solve.hpp"
+#include "mazenamo_maps.hpp"
 
 namespace flax {
 namespace {
@@ -146,18 +147,8 @@ TEST(PartialSolve, DeadlinePassedAfterGroundingEndsTheAttempt) {
 // in). The solvable example under the same cap still stops with the memory limit (below).
 TEST(PartialSolve, ACappedRoundProvesAnUnreachableGoalUnsolvable) {
   // The bundled 10x10 example with its goal cell (row 3, column 1) walled in.
-  const LiftedTask walled = mazenamo::task_from_map(mazenamo::parse_map_text(
-      "##########\n"
-      "#>.H....##\n"
-      "######L###\n"
-      "#G#..L...#\n"
-      "####.#H#.#\n"
-      "#.#..#..L#\n"
-      "#.H.##.#.#\n"
-      "#...#..#.#\n"
-      "#L#...H..#\n"
-      "##########\n",
-      "<walled>"));
+  const LiftedTask walled =
+      mazenamo::task_from_map(mazenamo::parse_map_text(test_maps::kWalledGoal10x10, "<walled>"));
   EXPECT_EQ(ground(walled).status, GroundingStatus::kUnsolvable);
   GroundingPolicy tiny = policy(GroundingMode::kPartial);
   tiny.max_instances = 10;
