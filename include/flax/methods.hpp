@@ -127,10 +127,10 @@ struct MethodOptions {
   bool full_task_from_step1 = false;
   // With full_task_from_step1: once step 1 (PLOI's attempts) has ended without a plan, the full
   // task's turns are this many times alongside_quantum expansions (the pipeline's stay
-  // alongside_quantum): the pruned steps have spent their first slice in vain, so the full task
-  // gets the bigger share of the core for the rest of the call. 1: equal turns throughout (the
-  // default); SokomindPlus's DomainDefaults::full_task_weight (docs/methods.md, "The full task
-  // alongside"). Still counted in expansions, so deterministic.
+  // alongside_quantum): above 1 the full task gets the bigger share of the core for the rest of
+  // the call, below 1 the pipeline's steps 2 and 3 do (turns of at least one expansion). 1: equal
+  // turns throughout (the default); SokomindPlus's DomainDefaults::full_task_weight, 0.25
+  // (docs/methods.md, "The full task alongside"). Still counted in expansions, so deterministic.
   double full_task_weight = 1.0;
   // The same during step 1 (from the first turn on); 1: equal turns there (the default).
   double full_task_weight_step1 = 1.0;

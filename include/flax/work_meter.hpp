@@ -18,6 +18,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <stop_token>
@@ -31,7 +32,14 @@ inline uint64_t work_key(uint64_t work, uint64_t member) {
   return ((work < kMaxWork ? work : kMaxWork) << 8) | (member & 255);
 }
 
-struct WorkMeter {
+// Each meter fills cache lines of its own: the portfolio allocates one a member, side by side,
+// and a member's thread writes its count at every grounding loop and expansion. Two counts on one
+// line would bounce it between the cores at each write (false sharing: measured as the pure
+// member running 4-9 % slower beside a busy flax member). 128 bytes: two lines, since the
+// adjacent-line prefetcher pairs them.
+inline constexpr size_t kWorkMeterAlignment = 128;
+
+struct alignas(kWorkMeterAlignment) WorkMeter {
   // Written by the meter's own thread only; others may read it (the portfolio does).
   std::atomic<uint64_t> count{0};
   uint64_t member = 0;

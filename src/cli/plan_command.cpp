@@ -717,8 +717,8 @@ std::function<int()> setup(CLI::App& app) {
       ->check(CLI::IsMember({"after", "alongside", "throughout"}));
   app.add_option("--full-task-weight", options->full_task_weight,
                  "with the full task throughout: once step 1 has ended without a plan, the "
-                 "full task's turns are W times the pipeline's (default: the domain's, 1 "
-                 "elsewhere; docs/methods.md)")
+                 "full task's turns are W times the pipeline's (default: the domain's: 0.25 "
+                 "for flax on SokomindPlus, 1 elsewhere; docs/methods.md)")
       ->check(CLI::Range(0.01, 1000.0));
   app.add_option("--full-task-weight-step1", options->full_task_weight_step1,
                  "the same during step 1 (default: the domain's, 1 elsewhere)")

@@ -35,11 +35,13 @@ const std::vector<DomainDefaults>& shipped_domains() {
       // attempt (until B/6) and step 3 (until 3B/4) would search it while the full task often
       // needs a few seconds (docs/methods.md, "The full task alongside";
       // docs/results/domains-calibrated.md, eighth session). Once step 1 has ended without a
-      // plan the full task gets four turns to the pipeline's one (MethodOptions::
-      // full_task_weight): on the calibrated suites the full task won nearly every task the
-      // pair solved after step 1 (ninth session).
+      // plan the pipeline's steps get four turns to the full task's one (MethodOptions::
+      // full_task_weight 0.25): the full task has then had half of B/6 in vain, and on the
+      // idle machine the one calibrated task solved after step 1 is solved by step 3 (18x18
+      // task 7: 1.77 million expansions of the complement, which equal turns or the full task's
+      // four, the ninth session's default, left short of 3B/4; twelfth session).
       {"sokomindplus", "SokomindPlus", "rules/sokomindplus_relaxation_rules_1.json",
-       "rules/sokomindplus_complementary_rules.json", true, true, 4.0},
+       "rules/sokomindplus_complementary_rules.json", true, true, 0.25},
       // The reference relaxation file names `loc-empty`, which the domain does not declare, and
       // is refused; the corrected file marks `ground-free` instead (docs/rules.md).
       {"difficultlogistics", "DifficultLogistics",

@@ -150,8 +150,9 @@ TEST(DomainDefaults, OnlySokomindPlusRunsTheFullTaskAlongsideFlaxsLastPrunedStep
   for (const DomainDefaults& d : shipped_domains()) {
     EXPECT_EQ(d.full_task_alongside, d.domain == "sokomindplus") << d.domain;
     EXPECT_EQ(d.full_task_from_step1, d.domain == "sokomindplus") << d.domain;
-    // The full task's bigger turns after a fruitless step 1: SokomindPlus only.
-    EXPECT_EQ(d.full_task_weight, d.domain == "sokomindplus" ? 4.0 : 1.0) << d.domain;
+    // After a fruitless step 1 the pipeline's steps get four turns to the full task's one:
+    // SokomindPlus only.
+    EXPECT_EQ(d.full_task_weight, d.domain == "sokomindplus" ? 0.25 : 1.0) << d.domain;
   }
   EXPECT_EQ(domain_defaults("Blocks").full_task_weight, 1.0);
   EXPECT_FALSE(domain_defaults("Blocks").full_task_alongside);
@@ -168,7 +169,7 @@ TEST(DomainDefaults, OnlySokomindPlusRunsTheFullTaskAlongsideFlaxsLastPrunedStep
       const MethodInputs inputs = locate_method_inputs(request, *domain(name));
       EXPECT_EQ(inputs.full_task_alongside, soko && std::string(method) == "flax") << method;
       EXPECT_EQ(inputs.full_task_from_step1, soko && std::string(method) == "flax") << method;
-      EXPECT_EQ(inputs.full_task_weight, soko && std::string(method) == "flax" ? 4.0 : 1.0)
+      EXPECT_EQ(inputs.full_task_weight, soko && std::string(method) == "flax" ? 0.25 : 1.0)
           << method;
       // MazeNamo's size rule: alongside the last pruned step above 1,000 objects, flax only.
       const bool maze_flax = std::string(name) == "mazenamo" && std::string(method) == "flax";

@@ -472,6 +472,24 @@ TEST(Methods, FullTaskWeightGivesTheFullTaskBiggerTurnsOnceStep1HasEndedWithoutA
   const auto again = pair(4.0);
   EXPECT_EQ(again.first, weighted_pruned);  // counted in expansions: the same every run
   EXPECT_EQ(again.second, weighted_full);
+  // A weight below 1 (SokomindPlus's 0.25) turns it round: with turns of 4 expansions, the full
+  // task gets one to the pipeline's four, whichever side finds its plan first.
+  {
+    options.alongside_quantum = 4;
+    options.full_task_weight = 0.25;
+    const MethodResult result = run_method(task, options);
+    EXPECT_EQ(result.status, SearchStatus::kSolved);
+    EXPECT_TRUE(result.plan && validate(task, *result.plan).valid);
+    ASSERT_GE(result.steps.size(), 2u);
+    const StepReport& pruned = result.steps[result.steps.size() - 2];
+    const StepReport& full = result.steps.back();
+    EXPECT_EQ(pruned.step, StepKind::kComplement);
+    EXPECT_EQ(full.step, StepKind::kFallback);
+    ASSERT_GT(full.search.expansions, 2);
+    EXPECT_NEAR(static_cast<double>(pruned.search.expansions), 4.0 * full.search.expansions,
+                4.0);  // within one turn
+    options.alongside_quantum = 1;
+  }
   // full_task_weight_step1: the same from the first turn, beside PLOI's attempt (step 1 now has
   // its time; FullTaskFromStep1RunsBesideTheWholePipeline's race, the full task winning).
   options.step1_fraction = MethodOptions{}.step1_fraction;
