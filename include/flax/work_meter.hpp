@@ -34,9 +34,10 @@ inline uint64_t work_key(uint64_t work, uint64_t member) {
 
 // Each meter fills cache lines of its own: the portfolio allocates one a member, side by side,
 // and a member's thread writes its count at every grounding loop and expansion. Two counts on one
-// line would bounce it between the cores at each write (false sharing: measured as the pure
-// member running 4-9 % slower beside a busy flax member). 128 bytes: two lines, since the
-// adjacent-line prefetcher pairs them.
+// line would bounce it between the cores at each write (false sharing). 128 bytes: two lines,
+// since the adjacent-line prefetcher pairs them. On 12x12_toohard the change was within noise
+// (docs/methods.md, "Determinism: the virtual clock"): the pure member's slowdown beside a flax
+// member there is the cores' shared cache and memory bandwidth, not the meters.
 inline constexpr size_t kWorkMeterAlignment = 128;
 
 struct alignas(kWorkMeterAlignment) WorkMeter {
