@@ -324,4 +324,13 @@ MethodInputs locate_method_inputs(const MethodRequest& request, const Domain& do
 // so that a member that needs nothing (pure) starts at once.
 void load_method_inputs(MethodInputs& inputs, const Domain& domain);
 
+// Where the full task runs beside the method's pruned steps, into `options`: the user's choice
+// `full_task` ("after", "alongside", "throughout"; any other value is the caller's to refuse) or,
+// when it is "", the domain's defaults in `inputs` (full_task_alongside, full_task_from_step1 and
+// MazeNamo's size rule, full_task_alongside_above/_up_to, which an explicit choice replaces); and
+// the domain's turn weights (full_task_weight, full_task_weight_step1), which a caller may then
+// override. `flax plan` and `flax.plan` both go through it.
+void apply_full_task_choice(MethodOptions& options, const MethodInputs& inputs,
+                            const std::string& full_task);
+
 }  // namespace flax

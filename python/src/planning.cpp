@@ -130,18 +130,9 @@ PlanRun run_plan(const LiftedTask& task, const PlanArgs& args) {
   options.node_limit = args.node_limit;
   options.fallback = args.fallback;
   options.probe_nodes = args.probe_nodes;
-  // The domain's own defaults, as `flax plan` applies them (SokomindPlus: the full task alongside
-  // flax's last pruned step).
-  // An explicit full_task wins, as `flax plan --full-task` does.
-  options.full_task_alongside =
-      args.full_task.empty() ? run.inputs.full_task_alongside : args.full_task != "after";
-  options.full_task_alongside_above =
-      args.full_task.empty() ? run.inputs.full_task_alongside_above : 0;
-  options.full_task_alongside_up_to = run.inputs.full_task_alongside_up_to;
-  options.full_task_from_step1 =
-      args.full_task.empty() ? run.inputs.full_task_from_step1 : args.full_task == "throughout";
-  options.full_task_weight = run.inputs.full_task_weight;  // the domain's (1 but on SokomindPlus)
-  options.full_task_weight_step1 = run.inputs.full_task_weight_step1;
+  // Where the full task runs: an explicit full_task, else the domain's defaults, and the
+  // domain's turn weights, as `flax plan` applies them (there is no argument for the weights).
+  apply_full_task_choice(options, run.inputs, args.full_task);
   options.model = run.inputs.model ? &*run.inputs.model : nullptr;
   options.relaxation_rules = run.inputs.relaxation ? &*run.inputs.relaxation : nullptr;
   options.complementary_rules = run.inputs.complementary ? &*run.inputs.complementary : nullptr;

@@ -213,17 +213,6 @@ void add_steps(PlanOutcome& outcome, std::vector<StepReport> steps, SearchStatus
   outcome.steps = std::move(steps);
 }
 
-// --full-task, else the domain's default for the method (MethodInputs::full_task_alongside).
-bool full_task_alongside(const PlanOptions& options, const MethodInputs& inputs) {
-  if (options.full_task.empty()) return inputs.full_task_alongside;
-  return options.full_task != "after";
-}
-
-bool full_task_from_step1(const PlanOptions& options, const MethodInputs& inputs) {
-  if (options.full_task.empty()) return inputs.full_task_from_step1;
-  return options.full_task == "throughout";
-}
-
 // Runs the chosen method. Its plan has been validated on the full task, once, by solve() inside
 // the methods layer (flax/solve.hpp); this file trusts that result.
 PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
@@ -253,17 +242,13 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   method_options.full_probe_fraction = options.full_probe_fraction;
   method_options.cut_step1_fraction = options.cut_step1_fraction;
   method_options.last_step_round_share = options.last_step_round_share;
-  method_options.full_task_alongside = full_task_alongside(options, inputs);
-  // The domain's size rule applies unless --full-task says where the full task runs.
-  method_options.full_task_alongside_above =
-      options.full_task.empty() ? inputs.full_task_alongside_above : 0;
-  method_options.full_task_alongside_up_to = inputs.full_task_alongside_up_to;
-  method_options.full_task_from_step1 = full_task_from_step1(options, inputs);
-  method_options.full_task_weight =
-      options.full_task_weight > 0 ? options.full_task_weight : inputs.full_task_weight;
-  method_options.full_task_weight_step1 = options.full_task_weight_step1 > 0
-                                              ? options.full_task_weight_step1
-                                              : inputs.full_task_weight_step1;
+  // --full-task, else the domain's defaults (its size rule included); then the turn weights
+  // the user set.
+  apply_full_task_choice(method_options, inputs, options.full_task);
+  if (options.full_task_weight > 0) method_options.full_task_weight = options.full_task_weight;
+  if (options.full_task_weight_step1 > 0) {
+    method_options.full_task_weight_step1 = options.full_task_weight_step1;
+  }
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
   method_options.grounding.focus = parse_focus_mode(options.focus_order);
   method_options.grounding.focus_penalty = options.focus_penalty;
@@ -430,8 +415,10 @@ void print_header(const PlanOptions& options, const MethodInputs& inputs) {
     method += " (the full task: " + inputs.defaulted_to_pure + ")";
   }
   const bool pruned_last_step = inputs.method != Method::kPure && inputs.method != Method::kPloi;
-  const bool from_step1 = full_task_from_step1(options, inputs) && inputs.method != Method::kPure;
-  if (full_task_alongside(options, inputs) && !options.no_fallback && threads <= 1 &&
+  MethodOptions where;
+  apply_full_task_choice(where, inputs, options.full_task);
+  const bool from_step1 = where.full_task_from_step1 && inputs.method != Method::kPure;
+  if (where.full_task_alongside && !options.no_fallback && threads <= 1 &&
       (pruned_last_step || from_step1)) {
     method += from_step1 ? " (the full task alongside from step 1"
                          : " (the full task alongside the last pruned step";

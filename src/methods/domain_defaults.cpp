@@ -169,4 +169,16 @@ MethodInputs locate_method_inputs(const MethodRequest& request, const Domain& do
   return inputs;
 }
 
+void apply_full_task_choice(MethodOptions& options, const MethodInputs& inputs,
+                            const std::string& full_task) {
+  const bool domain_default = full_task.empty();
+  options.full_task_alongside = domain_default ? inputs.full_task_alongside : full_task != "after";
+  options.full_task_from_step1 =
+      domain_default ? inputs.full_task_from_step1 : full_task == "throughout";
+  options.full_task_alongside_above = domain_default ? inputs.full_task_alongside_above : 0;
+  options.full_task_alongside_up_to = inputs.full_task_alongside_up_to;
+  options.full_task_weight = inputs.full_task_weight;
+  options.full_task_weight_step1 = inputs.full_task_weight_step1;
+}
+
 }  // namespace flax

@@ -146,6 +146,35 @@ TEST(DomainDefaults, EachReferenceDomainDefaultsToFlaxWithItsOwnModelAndRules) {
             "sokomindplus_seed2.json");
 }
 
+TEST(DomainDefaults, AnExplicitFullTaskChoiceReplacesTheDomainsDefaultsButNotItsWeights) {
+  MethodRequest request;
+  request.method = "flax";
+  const MethodInputs maze = locate_method_inputs(request, *domain("mazenamo"));
+  const MethodInputs soko = locate_method_inputs(request, *domain("sokomindplus"));
+  MethodOptions options;
+  apply_full_task_choice(options, maze, "");  // the domain's: the size rule
+  EXPECT_FALSE(options.full_task_alongside);
+  EXPECT_EQ(options.full_task_alongside_above, 1000);
+  EXPECT_EQ(options.full_task_alongside_up_to, 2000);
+  apply_full_task_choice(options, maze, "after");  // the user's choice replaces the rule
+  EXPECT_FALSE(options.full_task_alongside);
+  EXPECT_EQ(options.full_task_alongside_above, 0);
+  apply_full_task_choice(options, maze, "alongside");
+  EXPECT_TRUE(options.full_task_alongside);
+  EXPECT_FALSE(options.full_task_from_step1);
+  apply_full_task_choice(options, soko, "");
+  EXPECT_TRUE(options.full_task_alongside);
+  EXPECT_TRUE(options.full_task_from_step1);
+  EXPECT_EQ(options.full_task_weight, 0.25);
+  apply_full_task_choice(options, soko, "after");
+  EXPECT_FALSE(options.full_task_alongside);
+  EXPECT_FALSE(options.full_task_from_step1);
+  EXPECT_EQ(options.full_task_weight, 0.25);  // the weights stay the domain's
+  apply_full_task_choice(options, soko, "throughout");
+  EXPECT_TRUE(options.full_task_alongside);
+  EXPECT_TRUE(options.full_task_from_step1);
+}
+
 TEST(DomainDefaults, OnlySokomindPlusRunsTheFullTaskAlongsideFlaxsLastPrunedStep) {
   for (const DomainDefaults& d : shipped_domains()) {
     EXPECT_EQ(d.full_task_alongside, d.domain == "sokomindplus") << d.domain;
