@@ -8,9 +8,17 @@
 // one, an expansion pays one thread-local read.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 
 namespace flax {
+
+// The search work this thread has done so far, in deterministic units of about one novelty pair
+// test or one step of a relaxed exploration (a few nanoseconds here): every engine counts its
+// evaluations, successors and expansions (src/search/search_work.hpp). The turns between two
+// searches on one core can be counted in it instead of in expansions, whose cost differs
+// several-fold between a pruned task and the full one (MethodOptions::alongside_turns).
+uint64_t search_work_done();
 
 class ScopedExpansionHook {
  public:

@@ -121,6 +121,17 @@ struct MethodOptions {
   int64_t full_task_alongside_above = 0;
   int64_t full_task_alongside_up_to = 0;
   int64_t alongside_quantum = 1000;
+  // What the turns alongside are counted in. kExpansions (the default): `alongside_quantum`
+  // expansions a turn. kWork: `alongside_work_quantum` units of search work a turn
+  // (search_work_done(), flax/expansion_hook.hpp: about a novelty pair test or a relaxed
+  // exploration step each, 5 million about 15 ms here), so that the two sides get about equal
+  // time rather than equal expansions: on SokomindPlus 18x18 an expansion of the full task costs
+  // about five of a pruned one's (its states are bigger and change partition more often), and
+  // equal expansions gave the pipeline about a sixth of the core (docs/methods.md, "Turns in
+  // work"). Deterministic either way. The weights below multiply whichever quantum applies.
+  enum class TurnMeasure { kExpansions, kWork };
+  TurnMeasure alongside_turns = TurnMeasure::kExpansions;
+  int64_t alongside_work_quantum = 5'000'000;
   // With full_task_alongside: the full task from step 1 on (after flax's probe), beside the whole
   // pipeline, not only its last pruned step; the pipeline's steps keep their boundaries, and its
   // own fallback is the full task already running. Off by default.
@@ -251,6 +262,8 @@ struct DomainDefaults {
   double full_task_weight_step1 = 1.0;
   int64_t full_task_alongside_above = 0;  // MethodOptions::full_task_alongside_above
   int64_t full_task_alongside_up_to = 0;  // and full_task_alongside_up_to
+  // MethodOptions::alongside_turns is kWork (else kExpansions).
+  bool turns_in_work = false;
 };
 
 // MazeNamo, SokomindPlus and DifficultLogistics (whose relaxation rules are Flax's corrected
@@ -300,6 +313,7 @@ struct MethodInputs {
   int64_t full_task_alongside_up_to = 0;
   double full_task_weight = 1.0;
   double full_task_weight_step1 = 1.0;
+  bool turns_in_work = false;  // DomainDefaults::turns_in_work
   std::optional<RelaxationRules> relaxation;
   std::optional<ComplementaryRules> complementary;
 };

@@ -46,6 +46,9 @@ struct SearchStats {
   int64_t evaluations = 0;
   int64_t generated = 0;
   int64_t registered_states = 0;
+  // The search work counted (search_work_done(), flax/expansion_hook.hpp): deterministic units
+  // of about a novelty pair test or a relaxed exploration step each.
+  int64_t work = 0;
   double seconds = 0.0;
   int64_t peak_memory_kb = 0;    // of the process, at the end of search
   int64_t state_bytes = 0;

@@ -195,6 +195,7 @@ py::dict search_dict(const SearchStats& s) {
   d["evaluations"] = s.evaluations;
   d["generated"] = s.generated;
   d["registered_states"] = s.registered_states;
+  d["work"] = s.work;
   d["seconds"] = s.seconds;
   d["peak_memory_kb"] = s.peak_memory_kb;
   d["state_bytes"] = s.state_bytes;

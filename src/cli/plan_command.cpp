@@ -74,6 +74,9 @@ struct PlanOptions {
   // (MethodOptions::full_task_weight); 0: the domain's default.
   double full_task_weight = 0.0;
   double full_task_weight_step1 = 0.0;  // the same during step 1; 0: the domain's default
+  // What those turns are counted in (MethodOptions::alongside_turns): "expansions", "work";
+  // empty: the domain's default (DomainDefaults::turns_in_work).
+  std::string turns;
   bool explain = false;
   // 0 (the default): default_threads(), the machine's cores; 1: the method alone. Deterministic
   // either way (the portfolio's virtual clock, flax/portfolio.hpp).
@@ -201,6 +204,7 @@ void add_steps(PlanOutcome& outcome, std::vector<StepReport> steps, SearchStatus
     outcome.search.evaluations += step.search.evaluations;
     outcome.search.generated += step.search.generated;
     outcome.search.registered_states += step.search.registered_states;
+    outcome.search.work += step.search.work;
     outcome.search.seconds += step.search.seconds;
     outcome.search.heuristic_seconds += step.search.heuristic_seconds;
     outcome.search.initial_h = step.search.initial_h;  // of the last task searched
@@ -248,6 +252,11 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   if (options.full_task_weight > 0) method_options.full_task_weight = options.full_task_weight;
   if (options.full_task_weight_step1 > 0) {
     method_options.full_task_weight_step1 = options.full_task_weight_step1;
+  }
+  if (!options.turns.empty()) {
+    method_options.alongside_turns = options.turns == "work"
+                                         ? MethodOptions::TurnMeasure::kWork
+                                         : MethodOptions::TurnMeasure::kExpansions;
   }
   method_options.grounding.mode = parse_grounding_mode(options.grounding);
   method_options.grounding.focus = parse_focus_mode(options.focus_order);
@@ -361,7 +370,8 @@ nlohmann::json stats_json(const PlanOptions& options, const PlanOutcome& outcome
                                      .initial_h = s.initial_h >= 0
                                                       ? std::optional<int64_t>(s.initial_h)
                                                       : std::nullopt,
-                                     .heuristic_seconds = s.heuristic_seconds};
+                                     .heuristic_seconds = s.heuristic_seconds,
+                                     .work = s.work};
   record.detail = outcome.detail;
   record.commit = build_commit();
   record.portfolio = outcome.portfolio;
@@ -710,6 +720,12 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--full-task-weight-step1", options->full_task_weight_step1,
                  "the same during step 1 (default: the domain's, 1 elsewhere)")
       ->check(CLI::Range(0.01, 1000.0));
+  app.add_option("--turns", options->turns,
+                 "what the turns of the full task alongside are counted in: expansions (1,000 "
+                 "a turn) or work (search work units, about equal time; 5 million a turn); "
+                 "default: the domain's (work for flax on SokomindPlus, expansions elsewhere; "
+                 "docs/methods.md, \"Turns in work\")")
+      ->check(CLI::IsMember({"expansions", "work"}));
   app.add_flag("--no-fallback", options->no_fallback,
                "paper-faithful: never fall back to the full task when a method would give up");
   app.add_option("--probe-nodes", options->probe_nodes,

@@ -41,7 +41,7 @@ const std::vector<DomainDefaults>& shipped_domains() {
       // task 7: 1.77 million expansions of the complement, which equal turns or the full task's
       // four, the ninth session's default, left short of 3B/4; twelfth session).
       {"sokomindplus", "SokomindPlus", "rules/sokomindplus_relaxation_rules_1.json",
-       "rules/sokomindplus_complementary_rules.json", true, true, 0.25},
+       "rules/sokomindplus_complementary_rules.json", true, true, 0.25, 1.0, 0, 0, true},
       // The reference relaxation file names `loc-empty`, which the domain does not declare, and
       // is refused; the corrected file marks `ground-free` instead (docs/rules.md).
       {"difficultlogistics", "DifficultLogistics",
@@ -140,6 +140,7 @@ MethodInputs locate_method_inputs(const MethodRequest& request, const Domain& do
   inputs.full_task_weight = inputs.full_task_from_step1 ? defaults.full_task_weight : 1.0;
   inputs.full_task_weight_step1 =
       inputs.full_task_from_step1 ? defaults.full_task_weight_step1 : 1.0;
+  inputs.turns_in_work = method == Method::kFlax && defaults.turns_in_work;
   auto require = [&](const std::string& path, const char* what, const std::string& option,
                      const std::string& shipped_file) {
     if (!path.empty()) return;
@@ -179,6 +180,8 @@ void apply_full_task_choice(MethodOptions& options, const MethodInputs& inputs,
   options.full_task_alongside_up_to = inputs.full_task_alongside_up_to;
   options.full_task_weight = inputs.full_task_weight;
   options.full_task_weight_step1 = inputs.full_task_weight_step1;
+  options.alongside_turns = inputs.turns_in_work ? MethodOptions::TurnMeasure::kWork
+                                                 : MethodOptions::TurnMeasure::kExpansions;
 }
 
 }  // namespace flax

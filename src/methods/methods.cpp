@@ -78,12 +78,17 @@ bool is_budget_status(SearchStatus status) {
 // each run on their own thread, and only the side whose turn it is runs; through its expansion
 // hook a side hands the turn over every `quantum` expansions and waits for it to come back. A
 // side that ends hands the turn over for good, and the other then runs alone. Side 0 starts.
-// The hand-overs are counted in expansions, so which side finishes first does not depend on time.
+// The hand-overs are counted in expansions or in search work (MethodOptions::alongside_turns),
+// both deterministic, so which side finishes first does not depend on time.
 class Turns {
  public:
-  explicit Turns(int64_t quantum) {
+  Turns(int64_t quantum, bool by_work) : by_work_(by_work) {
     quantum_[0] = quantum_[1] = std::max<int64_t>(quantum, 1);
   }
+
+  // `side`'s thread counts its work from here (by_work; called by that thread before its
+  // search starts, so work it did before does not count).
+  void start(int side) { last_[side] = search_work_done(); }
 
   // `side`'s turns from its next one on. Called by the other side during its own turn (so
   // `side` is waiting and the change falls at the same expansion on every run).
@@ -100,7 +105,14 @@ class Turns {
 
   // `side`'s expansion hook. count_[side] is only touched by its own thread.
   void tick(int side) {
-    if (++count_[side] < quantum_[side].load(std::memory_order_relaxed)) return;
+    uint64_t units = 1;
+    if (by_work_) {
+      const uint64_t now = search_work_done();
+      units = now - last_[side];
+      last_[side] = now;
+    }
+    count_[side] += static_cast<int64_t>(units);
+    if (count_[side] < quantum_[side].load(std::memory_order_relaxed)) return;
     count_[side] = 0;
     std::unique_lock lock(mutex_);
     if (ended_[1 - side]) return;
@@ -123,8 +135,20 @@ class Turns {
   std::condition_variable ready_;
   int turn_ = 0;
   bool ended_[2] = {false, false};
-  int64_t count_[2] = {0, 0};
+  const bool by_work_;
+  int64_t count_[2] = {0, 0};    // each touched by its own side's thread only
+  uint64_t last_[2] = {0, 0};    // search_work_done() at the side's last tick (by_work)
 };
+
+bool turns_by_work(const MethodOptions& options) {
+  return options.alongside_turns == MethodOptions::TurnMeasure::kWork;
+}
+
+// One turn's length: expansions or work units (MethodOptions::alongside_turns).
+int64_t turn_quantum(const MethodOptions& options) {
+  return std::max<int64_t>(
+      turns_by_work(options) ? options.alongside_work_quantum : options.alongside_quantum, 1);
+}
 
 class MethodRun {
  public:
@@ -192,14 +216,14 @@ class MethodRun {
   void weigh_full_side() { weigh_full_side(options_.full_task_weight); }
   void weigh_full_side(double weight) {
     if (!beside_) return;
-    const double quantum =
-        static_cast<double>(std::max<int64_t>(options_.alongside_quantum, 1)) * weight;
+    const double quantum = static_cast<double>(turn_quantum(options_)) * weight;
     beside_->turns.set_quantum(1, static_cast<int64_t>(std::clamp(quantum, 1.0, 1e15)));
   }
 
   // The full side beside the whole pipeline (MethodOptions::full_task_from_step1).
   struct Beside {
-    explicit Beside(int64_t quantum) : turns(quantum) {}
+    explicit Beside(const MethodOptions& options)
+        : turns(turn_quantum(options), turns_by_work(options)) {}
     Turns turns;               // side 0: the pipeline (this thread), side 1: the full task
     std::stop_source stop;     // either side's plan (or the full task's proof) ends the other
     StepReport report;
@@ -218,13 +242,14 @@ class MethodRun {
           o.method == Method::kPure || run.finished()) {
         return;
       }
-      run.beside_ = std::make_unique<Beside>(o.alongside_quantum);
+      run.beside_ = std::make_unique<Beside>(o);
       Beside& side = *run.beside_;
       run.weigh_full_side(o.full_task_weight_step1);
       forward_.emplace(o.stop, Forward{&side.stop});
       run.budget_ = run.budget_.with_stop(side.stop.get_token());
       side.report.step = StepKind::kFallback;
       side.thread = std::thread([&run, &side] { run.run_beside(side); });
+      side.turns.start(0);
       hook_.emplace([&side] { side.turns.tick(0); });
     }
     ~BesideGuard() { finish(); }
@@ -276,6 +301,7 @@ class MethodRun {
       if (!deadline.expired()) {
         side.ran = true;
         side.report.started_at = elapsed();
+        side.turns.start(1);
         ScopedExpansionHook hook([&side] { side.turns.tick(1); });
         std::vector<ObjectId> all(task_.num_objects());
         std::iota(all.begin(), all.end(), ObjectId{0});
@@ -703,7 +729,7 @@ class MethodRun {
     // Either side's plan (or the full task's proof) stops the other; so does the caller's stop.
     std::stop_source stop;
     std::stop_callback forward(options_.stop, [&stop] { stop.request_stop(); });
-    Turns turns(options_.alongside_quantum);
+    Turns turns(turn_quantum(options_), turns_by_work(options_));
     auto run_side = [&](int i, const std::vector<ObjectId>& set, const Deadline& until) {
       Side& side = sides[i];
       try {
@@ -712,6 +738,7 @@ class MethodRun {
         if (!deadline.expired()) {
           side.ran = true;
           side.report.started_at = elapsed();
+          turns.start(i);
           ScopedExpansionHook hook([&turns, i] { turns.tick(i); });
           side.outcome = solve_set(set, deadline, side.report);
           side.ended_at = elapsed();
@@ -809,6 +836,7 @@ StepRecord to_record(const StepReport& step) {
   record.plan_valid_on_full = step.plan_valid_on_full;
   record.operators = step.grounding.operators;
   record.expansions = step.search.expansions;
+  record.work = step.search.work;
   record.added = step.added;
   if (step.decided_by_check) record.decided_by_check = true;
   if (step.derived_grounding) record.derived_grounding = true;

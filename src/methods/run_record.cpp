@@ -243,6 +243,7 @@ void to_json(json& j, const StepRecord& step) {
   if (step.plan_valid_on_full) j["plan_valid_on_full"] = *step.plan_valid_on_full;
   if (step.operators) j["operators"] = *step.operators;
   if (step.expansions) j["expansions"] = *step.expansions;
+  if (step.work) j["work"] = *step.work;
   if (step.added) j["added"] = *step.added;
   if (step.decided_by_check) j["decided_by_check"] = *step.decided_by_check;
   if (step.derived_grounding) j["derived_grounding"] = *step.derived_grounding;
@@ -261,6 +262,7 @@ StepRecord step_record_from_json(const json& j, const std::string& where) {
   step.plan_valid_on_full = in.boolean("plan_valid_on_full");
   step.operators = in.integer("operators");
   step.expansions = in.integer("expansions");
+  step.work = in.integer("work");
   step.decided_by_check = in.boolean("decided_by_check");
   step.derived_grounding = in.boolean("derived_grounding");
   if (const json* added = in.find("added")) {
@@ -314,6 +316,7 @@ void to_json(json& j, const RunRecord& record) {
                          {"evaluations", s.evaluations},
                          {"generated", s.generated},
                          {"registered_states", s.registered_states},
+                         {"work", s.work},
                          {"seconds", s.seconds}};
     if (s.initial_h) j["search_stats"]["initial_h"] = *s.initial_h;
     if (s.heuristic_seconds > 0) j["search_stats"]["heuristic_seconds"] = s.heuristic_seconds;
@@ -379,6 +382,7 @@ RunRecord run_record_from_json(const json& j, const std::string& where) {
     out.evaluations = s.integer("evaluations").value_or(0);
     out.generated = s.integer("generated").value_or(0);
     out.registered_states = s.integer("registered_states").value_or(0);
+    out.work = s.integer("work").value_or(0);
     out.seconds = s.number("seconds").value_or(0);
     out.initial_h = s.integer("initial_h");
     out.heuristic_seconds = s.number("heuristic_seconds").value_or(0);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "search/search_work.hpp"
+
 namespace flax::search {
 
 RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType cost_type,
@@ -35,6 +37,13 @@ bool RelaxedExploration::explore(std::span<const int32_t> state, Mode mode) {
   std::copy(reset.begin(), reset.end(), op_state_.begin());
   queue_.clear();  // leftovers of an evaluation that stopped early
 
+  // The work (search/search_work.hpp): the resets above (cheap per element), then one unit a
+  // fact settled and an operator touched.
+  uint64_t work = (fact_cost_.size() + op_state_.size()) / 8;
+  struct Count {
+    uint64_t& work;
+    ~Count() { count_search_work(work); }
+  } count{work};
   int goals_left = static_cast<int>(goal_facts_.size());
   if (goals_left == 0) return true;
   for (int v = 0; v < static_cast<int>(state.size()); ++v) {
@@ -67,6 +76,7 @@ bool RelaxedExploration::explore(std::span<const int32_t> state, Mode mode) {
       // and a same-key duplicate would only arise from a second strict improvement, impossible.
       if (--goals_left == 0) break;
     }
+    work += 1 + static_cast<uint64_t>(consumer_begin[fact + 1] - consumer_begin[fact]);
     for (int32_t c = consumer_begin[fact]; c < consumer_begin[fact + 1]; ++c) {
       const int32_t op = consumers[c];
       OpState& state_of_op = op_state_[op];

@@ -7,6 +7,8 @@
 #include <new>
 #include <utility>
 
+#include "search/search_work.hpp"
+
 namespace flax::search {
 
 NoveltyTables::NoveltyTables(int32_t num_facts, int max_width, int64_t pair_budget_bytes)
@@ -59,23 +61,41 @@ NoveltyTables::Partition& NoveltyTables::partition(int32_t id) {
 int NoveltyTables::evaluate(int32_t id, std::span<const int32_t> facts,
                             const std::vector<int32_t>* new_facts) {
   Partition& p = partition(id);
+  // The work (search/search_work.hpp): one unit a tuple looked at.
+  const uint64_t n = facts.size();
+  const uint64_t looked = new_facts ? new_facts->size() : n;
+  count_search_work(looked + (p.pairs ? (new_facts ? looked * n : n * (n - (n > 0)) / 2) : 0));
   bool novel1 = false;
   bool novel2 = false;
   if (new_facts) {
     for (int32_t f : *new_facts) novel1 |= test_and_set(p.facts.data(), static_cast<uint64_t>(f));
     if (p.pairs) {
+      uint64_t* pairs = p.pairs.get();
       for (int32_t f : *new_facts) {
+        const uint64_t row = static_cast<uint64_t>(f) * static_cast<uint64_t>(f - 1) / 2;
         for (int32_t g : facts) {
-          if (g != f) novel2 |= test_and_set(p.pairs.get(), pair_index(f, g));
+          if (g < f) {
+            novel2 |= test_and_set(pairs, row + static_cast<uint64_t>(g));
+          } else if (g != f) {
+            novel2 |= test_and_set(pairs, pair_index(f, g));
+          }
         }
       }
     }
   } else {
     for (int32_t f : facts) novel1 |= test_and_set(p.facts.data(), static_cast<uint64_t>(f));
     if (p.pairs) {
+      // Row by row: the pairs of facts[i] with the smaller facts lie in facts[i]'s row of the
+      // triangle (facts come one per variable, in increasing id order, so the inner loop walks
+      // one row forwards); pair_index() only for a pair out of that order.
+      uint64_t* pairs = p.pairs.get();
       for (size_t i = 0; i < facts.size(); ++i) {
-        for (size_t j = 0; j < i; ++j)
-          novel2 |= test_and_set(p.pairs.get(), pair_index(facts[i], facts[j]));
+        const int32_t a = facts[i];
+        const uint64_t row = static_cast<uint64_t>(a) * static_cast<uint64_t>(a - 1) / 2;
+        for (size_t j = 0; j < i; ++j) {
+          const int32_t b = facts[j];
+          novel2 |= test_and_set(pairs, b < a ? row + static_cast<uint64_t>(b) : pair_index(a, b));
+        }
       }
     }
   }

@@ -59,13 +59,15 @@ class NoveltyTables {
     bool pairs_refused = false;
   };
   Partition& partition(int32_t id);
-  // Sets the bit; returns whether it was clear.
+  // Sets the bit; returns whether it was clear. A bit already set is only read: most tuples of
+  // a state were seen before, and writing them anyway would dirty every cache line touched
+  // (a 15x15 or 18x18 task's pair table is megabytes).
   static bool test_and_set(uint64_t* bits, uint64_t index) {
     uint64_t& word = bits[index >> 6];
     const uint64_t mask = uint64_t{1} << (index & 63);
-    const bool was_clear = (word & mask) == 0;
+    if ((word & mask) != 0) return false;
     word |= mask;
-    return was_clear;
+    return true;
   }
   static uint64_t pair_index(int32_t a, int32_t b) {
     if (a < b) std::swap(a, b);

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "flax/errors.hpp"
+#include "flax/expansion_hook.hpp"
 #include "flax/work_meter.hpp"
 #include "search/engines.hpp"
 #include "search/heuristic.hpp"
@@ -165,10 +166,15 @@ SearchResult run_search(const GroundTask& task, const SearchOptions& options) {
   // The portfolio's virtual clock (flax/work_meter.hpp): an evaluation walks the relaxed task,
   // so an expansion counts more work on a larger task.
   ScopedExpansionUnits units(expansion_work_units_for(task, options.engine));
+  const uint64_t work_before = search_work_done();
+  auto with_work = [&](SearchResult result) {
+    result.stats.work = static_cast<int64_t>(search_work_done() - work_before);
+    return result;
+  };
   try {
-    return it->second(task, limits);
+    return with_work(it->second(task, limits));
   } catch (const search::SetupTimeUp&) {
-    return out_of_time();
+    return with_work(out_of_time());
   }
 }
 

@@ -10,11 +10,13 @@
 
 #include "flax/expansion_hook.hpp"
 #include "flax/work_meter.hpp"
+#include "search/search_work.hpp"
 
 namespace flax::search {
 
 StateSpace::StateSpace(const GroundTask& task, const Deadline& deadline)
-    : task_(task), packer_(task), registry_(packer_), generator_(task, deadline) {
+    : task_(task), packer_(task), registry_(packer_), generator_(task, deadline),
+      successor_work_(successor_work(task.variables.size())) {
   scratch_.resize(packer_.num_words());
 }
 
@@ -36,6 +38,7 @@ StateId StateSpace::register_initial() {
 }
 
 std::pair<StateId, bool> StateSpace::successor(StateId from, int32_t op) {
+  count_search_work(successor_work_);
   const PackedWord* source = registry_.packed(from);
   std::copy(source, source + packer_.num_words(), scratch_.begin());
   for (const FactPair& eff : task_.operators[op].effects) {
@@ -87,11 +90,14 @@ ScopedExpansionHook::ScopedExpansionHook(std::function<void()> hook)
 
 ScopedExpansionHook::~ScopedExpansionHook() { search::expansion_hook = outer_; }
 
+uint64_t search_work_done() { return search::search_work_units; }
+
 }  // namespace flax
 
 namespace flax::search {
 
 std::optional<SearchStatus> LimitChecker::check(int64_t expansions) {
+  count_search_work(kExpansionWork);
   if (expansion_hook) (*expansion_hook)();
   count_work(expansion_work_units());  // the portfolio's virtual clock (flax/work_meter.hpp)
   if (limits_.node_limit > 0 && expansions > limits_.node_limit) return SearchStatus::kNodeLimit;

@@ -65,6 +65,7 @@ class StateSpace {
   StateRegistry registry_;
   SuccessorGenerator generator_;
   std::vector<PackedWord> scratch_;
+  uint64_t successor_work_;  // search/search_work.hpp
 };
 
 struct Limits {

@@ -162,14 +162,17 @@ TEST(DomainDefaults, AnExplicitFullTaskChoiceReplacesTheDomainsDefaultsButNotIts
   apply_full_task_choice(options, maze, "alongside");
   EXPECT_TRUE(options.full_task_alongside);
   EXPECT_FALSE(options.full_task_from_step1);
+  EXPECT_EQ(options.alongside_turns, MethodOptions::TurnMeasure::kExpansions);
   apply_full_task_choice(options, soko, "");
   EXPECT_TRUE(options.full_task_alongside);
   EXPECT_TRUE(options.full_task_from_step1);
   EXPECT_EQ(options.full_task_weight, 0.25);
+  EXPECT_EQ(options.alongside_turns, MethodOptions::TurnMeasure::kWork);
   apply_full_task_choice(options, soko, "after");
   EXPECT_FALSE(options.full_task_alongside);
   EXPECT_FALSE(options.full_task_from_step1);
   EXPECT_EQ(options.full_task_weight, 0.25);  // the weights stay the domain's
+  EXPECT_EQ(options.alongside_turns, MethodOptions::TurnMeasure::kWork);  // and the measure
   apply_full_task_choice(options, soko, "throughout");
   EXPECT_TRUE(options.full_task_alongside);
   EXPECT_TRUE(options.full_task_from_step1);
@@ -182,6 +185,9 @@ TEST(DomainDefaults, OnlySokomindPlusRunsTheFullTaskAlongsideFlaxsLastPrunedStep
     // After a fruitless step 1 the pipeline's steps get four turns to the full task's one:
     // SokomindPlus only.
     EXPECT_EQ(d.full_task_weight, d.domain == "sokomindplus" ? 0.25 : 1.0) << d.domain;
+    // Turns counted in search work (about equal time) on SokomindPlus; MazeNamo's size rule
+    // keeps expansions, as calibrated.
+    EXPECT_EQ(d.turns_in_work, d.domain == "sokomindplus") << d.domain;
   }
   EXPECT_EQ(domain_defaults("Blocks").full_task_weight, 1.0);
   EXPECT_FALSE(domain_defaults("Blocks").full_task_alongside);
@@ -200,6 +206,7 @@ TEST(DomainDefaults, OnlySokomindPlusRunsTheFullTaskAlongsideFlaxsLastPrunedStep
       EXPECT_EQ(inputs.full_task_from_step1, soko && std::string(method) == "flax") << method;
       EXPECT_EQ(inputs.full_task_weight, soko && std::string(method) == "flax" ? 0.25 : 1.0)
           << method;
+      EXPECT_EQ(inputs.turns_in_work, soko && std::string(method) == "flax") << method;
       // MazeNamo's size rule: alongside the last pruned step above 1,000 objects, flax only.
       const bool maze_flax = std::string(name) == "mazenamo" && std::string(method) == "flax";
       EXPECT_EQ(inputs.full_task_alongside_above, maze_flax ? 1000 : 0) << method;

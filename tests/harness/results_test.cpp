@@ -233,11 +233,14 @@ TEST(RunRecord, JsonRoundTrip) {
   step.plan_valid_on_full = true;
   step.operators = 300;
   step.expansions = 42;
+  step.work = 4200;
   step.added = std::vector<AddedObject>{{"robot", "goal"}, {"box3", "score 0.930"}};
   record.steps = {step};
   record.grounding = GroundingRecord{1, 2, 3, 4, 5, 6, 0.5};
-  record.search_stats = SearchRecord{7, 8, 9, 10, 0.25, 11, 0.125};
+  record.search_stats = SearchRecord{7, 8, 9, 10, 0.25, 11, 0.125, 12};
   EXPECT_EQ(nlohmann::json(record)["search_stats"]["initial_h"], 11);
+  EXPECT_EQ(nlohmann::json(record)["search_stats"]["work"], 12);
+  EXPECT_EQ(nlohmann::json(record)["steps"][0]["work"], 4200);
   record.detail = "why";
   record.commit = "abc123";
   const nlohmann::json json = record;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <map>
 #include <stop_token>
 #include <string>
@@ -536,6 +537,75 @@ TEST(Methods, FullTaskAlongsideRunsAloneOnceThePrunedSetIsProvedUnsolvable) {
     for (const StepReport& step : result.steps) fallbacks += step.step == StepKind::kFallback;
     EXPECT_EQ(fallbacks, 1) << to_string(m);
   }
+}
+
+TEST(Methods, TurnsInWorkGiveBothSidesAboutEqualWorkRatherThanEqualExpansions) {
+  const MethodOptions defaults;
+  EXPECT_EQ(defaults.alongside_turns, MethodOptions::TurnMeasure::kExpansions);
+  // FullTaskAlongsideTakesTurnsWithTheLastPrunedStep's race: the complement (the long way) beside
+  // the full task (the shortcut), now with turns counted in search work.
+  LiftedTask task = maze(kShortcut);
+  const std::string shortcut = cell(task, 1, 4, 9);
+  MethodOptions options = options_for(Method::kPloiComp);
+  options.scorer = scorer({{shortcut, 0.0}});
+  options.step2_fraction = 0.0;
+  options.exhaustive_check.nodes = 0;
+  options.full_task_alongside = true;
+  options.alongside_turns = MethodOptions::TurnMeasure::kWork;
+  // The complement alone: the work a search counts (SearchStats::work) grows with its expansions.
+  MethodOptions alone = options;
+  alone.full_task_alongside = false;
+  const MethodResult after = run_method(task, alone);
+  ASSERT_EQ(after.steps.size(), 1u);
+  const SearchStats& lone = after.steps[0].search;
+  ASSERT_GT(lone.expansions, 8);
+  EXPECT_GT(lone.work, 32 * lone.expansions);  // at least each expansion's own share
+  // Turns of a twentieth of that: many of them before the full task's plan.
+  const int64_t quantum = std::max<int64_t>(lone.work / 20, 1);
+  options.alongside_work_quantum = quantum;
+  const MethodResult turns = run_method(task, options);
+  ASSERT_EQ(turns.status, SearchStatus::kSolved);
+  ASSERT_TRUE(validate(task, *turns.plan).valid);
+  ASSERT_EQ(turns.steps.size(), 2u);
+  const SearchStats& pruned = turns.steps[0].search;
+  const SearchStats& full = turns.steps[1].search;
+  EXPECT_EQ(turns.steps[0].step, StepKind::kComplement);
+  EXPECT_EQ(turns.steps[1].step, StepKind::kFallback);
+  EXPECT_EQ(turns.steps[1].status, SearchStatus::kSolved);
+  ASSERT_GT(full.work, 3 * quantum);
+  // Each turn ends at the first expansion past the quantum: the sides' work differs by less than
+  // one turn and one expansion of either.
+  const int64_t slack = quantum + 2 * std::max(lone.work / lone.expansions, full.work / full.expansions);
+  EXPECT_LE(std::abs(pruned.work - full.work), slack)
+      << "pruned " << pruned.work << " full " << full.work << " quantum " << quantum;
+  // Deterministic: counted work, not time.
+  const MethodResult again = run_method(task, options);
+  ASSERT_EQ(again.steps.size(), 2u);
+  EXPECT_EQ(again.steps[0].search.expansions, pruned.expansions);
+  EXPECT_EQ(again.steps[0].search.work, pruned.work);
+  EXPECT_EQ(again.steps[1].search.work, full.work);
+  // A weight of 0.25 from step 1 (SokomindPlus's default after step 1, here beside PLOI's attempt
+  // from the first turn): about four units of the pipeline's to each of the full task's. Turns
+  // of eight expansions' work for the pipeline, two for the full task.
+  const int64_t per_expansion = lone.work / lone.expansions + 1;
+  MethodOptions from_step1 = options_for(Method::kFlax);
+  from_step1.scorer = options.scorer;
+  from_step1.exhaustive_check.nodes = 0;
+  from_step1.full_task_alongside = true;
+  from_step1.full_task_from_step1 = true;
+  from_step1.alongside_turns = MethodOptions::TurnMeasure::kWork;
+  from_step1.alongside_work_quantum = 8 * per_expansion;
+  from_step1.full_task_weight_step1 = 0.25;
+  const MethodResult weighted = run_method(task, from_step1);
+  ASSERT_EQ(weighted.status, SearchStatus::kSolved);
+  ASSERT_EQ(weighted.steps.size(), 2u);
+  EXPECT_EQ(weighted.steps[0].step, StepKind::kPloi);
+  EXPECT_EQ(weighted.steps[1].step, StepKind::kFallback);
+  const SearchStats& side = weighted.steps[1].search;
+  ASSERT_GT(side.work, 3 * from_step1.alongside_work_quantum / 4);  // three turns or more
+  EXPECT_NEAR(static_cast<double>(weighted.steps[0].search.work), 4.0 * side.work,
+              static_cast<double>(from_step1.alongside_work_quantum + 8 * per_expansion))
+      << "pipeline " << weighted.steps[0].search.work << " full " << side.work;
 }
 
 TEST(Methods, FullTaskAlongsideIsOffInAPortfolioWithAPureMember) {
