@@ -124,11 +124,12 @@ struct MethodOptions {
   // What the turns alongside are counted in. kExpansions (the default): `alongside_quantum`
   // expansions a turn. kWork: `alongside_work_quantum` units of search work a turn
   // (search_work_done(), flax/expansion_hook.hpp: about a novelty pair test or a relaxed
-  // exploration step each, 5 million about 15 ms here), so that the two sides get about equal
-  // time rather than equal expansions: on SokomindPlus 18x18 an expansion of the full task costs
-  // about five of a pruned one's (its states are bigger and change partition more often), and
-  // equal expansions gave the pipeline about a sixth of the core (docs/methods.md, "Turns in
-  // work"). Deterministic either way. The weights below multiply whichever quantum applies.
+  // exploration step each; SokomindPlus's searches count 550-650 million a second here, so
+  // 5 million is about 8 ms), so that the two sides get about equal time rather than equal
+  // expansions: on SokomindPlus 18x18 an expansion of the full task costs about five of a pruned
+  // one's (its states are bigger and change partition more often), and equal expansions gave
+  // the pipeline about a sixth of the core (docs/methods.md, "Turns in work"). Deterministic
+  // either way. The weights below multiply whichever quantum applies.
   enum class TurnMeasure { kExpansions, kWork };
   TurnMeasure alongside_turns = TurnMeasure::kExpansions;
   int64_t alongside_work_quantum = 5'000'000;

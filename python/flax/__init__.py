@@ -117,7 +117,8 @@ class Step:
     ``started_at`` and ``seconds`` are seconds since the method started and of the attempt
     (restrict, ground, search, validate). ``grounding`` holds atoms, static_atoms, operators,
     variables, mutex_groups, state_bytes and seconds; ``search`` holds expansions, evaluations,
-    generated, registered_states, seconds, peak_memory_kb and state_bytes.
+    generated, registered_states, work (search work units, docs/stats-json.md), seconds,
+    peak_memory_kb and state_bytes.
     """
 
     step: str
