@@ -128,7 +128,7 @@ struct MethodOptions {
   // 5 million is about 8 ms), so that the two sides get about equal time rather than equal
   // expansions: on SokomindPlus 18x18 an expansion of the full task costs about five of a pruned
   // one's (its states are bigger and change partition more often), and equal expansions gave
-  // the pipeline about a sixth of the core (docs/methods.md, "Turns in work"). Deterministic
+  // the pipeline about an eighth of the core (docs/methods.md, "Turns in work"). Deterministic
   // either way. The weights below multiply whichever quantum applies.
   enum class TurnMeasure { kExpansions, kWork };
   TurnMeasure alongside_turns = TurnMeasure::kExpansions;

@@ -95,9 +95,12 @@ class PlanExample(unittest.TestCase):
             self.assertGreaterEqual(step.started_at, 0)
             for key in ("atoms", "operators", "variables", "state_bytes", "seconds"):
                 self.assertIn(key, step.grounding)
-            for key in ("expansions", "evaluations", "generated", "seconds"):
+            for key in ("expansions", "evaluations", "generated", "work", "seconds"):
                 self.assertIn(key, step.search)
         self.assertGreater(last.grounding["operators"], 0)
+        # The search work counted grows with the expansions (docs/stats-json.md).
+        if last.search["expansions"] > 0:
+            self.assertGreater(last.search["work"], 32 * last.search["expansions"] - 1)
         self.assertGreater(r.expansions, 0)
         self.assertEqual(len(r.final_objects), last.objects)
         self.assertGreater(r.seconds, 0)

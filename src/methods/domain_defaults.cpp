@@ -41,7 +41,7 @@ const std::vector<DomainDefaults>& shipped_domains() {
       // task 7: 1.77 million expansions of the complement, which equal turns or the full task's
       // four, the ninth session's default, left short of 3B/4; twelfth session). The turns are
       // counted in search work, not expansions (turns_in_work): a full task's expansion costs
-      // about five of a pruned one's there, so equal expansions gave the pipeline a sixth of the
+      // about five of a pruned one's there, so equal expansions gave the pipeline an eighth of the
       // core in step 1; in work the split is even (thirteenth session, docs/methods.md).
       {"sokomindplus", "SokomindPlus", "rules/sokomindplus_relaxation_rules_1.json",
        "rules/sokomindplus_complementary_rules.json", true, true, 0.25, 1.0, 0, 0, true},

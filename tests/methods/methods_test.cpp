@@ -575,7 +575,8 @@ TEST(Methods, TurnsInWorkGiveBothSidesAboutEqualWorkRatherThanEqualExpansions) {
   ASSERT_GT(full.work, 3 * quantum);
   // Each turn ends at the first expansion past the quantum: the sides' work differs by less than
   // one turn and one expansion of either.
-  const int64_t slack = quantum + 2 * std::max(lone.work / lone.expansions, full.work / full.expansions);
+  const int64_t slack =
+      quantum + 2 * std::max(lone.work / lone.expansions, full.work / full.expansions);
   EXPECT_LE(std::abs(pruned.work - full.work), slack)
       << "pruned " << pruned.work << " full " << full.work << " quantum " << quantum;
   // Deterministic: counted work, not time.

@@ -84,7 +84,9 @@ TEST(Novelty, AnswersAsARecordOfEveryTupleSeenWhateverTheFactsOrder) {
         changed.push_back(fact);
       }
     } else {
-      for (int v = 0; v < vars; ++v) facts[v] = v * values + static_cast<int32_t>(random() % values);
+      for (int v = 0; v < vars; ++v) {
+        facts[v] = v * values + static_cast<int32_t>(random() % values);
+      }
       if (random() % 2 == 0) std::shuffle(facts.begin(), facts.end(), random);
     }
     const uint64_t work_before = search_work_units;
