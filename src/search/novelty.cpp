@@ -64,7 +64,7 @@ int NoveltyTables::evaluate(int32_t id, std::span<const int32_t> facts,
   // The work (search/search_work.hpp): one unit a tuple looked at.
   const uint64_t n = facts.size();
   const uint64_t looked = new_facts ? new_facts->size() : n;
-  count_search_work(looked + (p.pairs ? (new_facts ? looked * n : n * (n - (n > 0)) / 2) : 0));
+  count_search_work(looked + (p.pairs ? (new_facts ? looked * n : n * (n - 1) / 2) : 0));
   bool novel1 = false;
   bool novel2 = false;
   if (new_facts) {
