@@ -153,6 +153,14 @@ struct MethodOptions {
   double full_task_weight = 1.0;
   // The same during step 1 (from the first turn on); 1: equal turns there (the default).
   double full_task_weight_step1 = 1.0;
+  // With the full task beside the pipeline from step 1 (full_task_from_step1): step 1's slice
+  // is counted on the pipeline's share of the core rather than on the wall clock. The pipeline
+  // gets 1 / (1 + full_task_weight_step1) of the core there, so step 1 ends at step1_fraction x
+  // (1 + full_task_weight_step1) of B (B/3 with equal turns; never past step2_fraction): PLOI's
+  // attempts get the core time the paper's B/6 gives them alone, and the full task its own
+  // share beside them. False: step 1 ends at step1_fraction of the wall clock, as without the
+  // full task (docs/methods.md, "Step 1 on the pipeline's share").
+  bool step1_on_pipeline_share = false;
   // Required by every method but pure: the GNN, or any other scorer (one score in [0, 1] per
   // object of the task, in object-id order). `scorer` wins when both are set.
   const ImportanceModel* model = nullptr;

@@ -77,6 +77,9 @@ struct PlanOptions {
   // What those turns are counted in (MethodOptions::alongside_turns): "expansions", "work";
   // empty: the domain's default (DomainDefaults::turns_in_work).
   std::string turns;
+  // Step 1's clock with the full task throughout (MethodOptions::step1_on_pipeline_share):
+  // "wall" (the default) or "share".
+  std::string step1_clock = "wall";
   // Where bfws prunes goal dead ends (MethodOptions::goal_dead_ends): "pruned" (the default),
   // "all" or "off".
   std::string goal_dead_ends = "pruned";
@@ -257,6 +260,7 @@ PlanOutcome plan_with_method(const LiftedTask& task, const PlanOptions& options,
   if (options.full_task_weight_step1 > 0) {
     method_options.full_task_weight_step1 = options.full_task_weight_step1;
   }
+  method_options.step1_on_pipeline_share = options.step1_clock == "share";
   if (!options.turns.empty()) {
     method_options.alongside_turns = options.turns == "work"
                                          ? MethodOptions::TurnMeasure::kWork
@@ -735,6 +739,12 @@ std::function<int()> setup(CLI::App& app) {
                  "default: the domain's (work for flax on SokomindPlus, expansions elsewhere; "
                  "docs/methods.md, \"Turns in work\")")
       ->check(CLI::IsMember({"expansions", "work"}));
+  app.add_option("--step1-clock", options->step1_clock,
+                 "with the full task throughout: step 1's slice (B/6) on the wall clock (wall) "
+                 "or on the pipeline's share of the core beside the full task (share: step 1 "
+                 "ends at B/6 x (1 + the step-1 weight), B/3 with equal turns; never past B/2); "
+                 "default wall (docs/methods.md, \"Step 1 on the pipeline's share\")")
+      ->check(CLI::IsMember({"wall", "share"}));
   app.add_option("--goal-dead-ends", options->goal_dead_ends,
                  "where bfws drops the successors that put a goal object where its goal cannot "
                  "be reached from (its variable's domain transition graph): pruned (default: "

@@ -193,7 +193,7 @@ class MethodRun {
         }
         break;
       case Method::kPloiRelax:
-        if (!ploi_phase(boundary(options_.step1_fraction)) && !finished()) {
+        if (!ploi_phase(boundary(step1_end_fraction(options_.step1_fraction))) && !finished()) {
           weigh_full_side();
           if (relax_phase(boundary(options_.step2_fraction)) || finished()) break;
           if (rough_plan_failed_ && !options_.fallback) break;
@@ -548,7 +548,7 @@ class MethodRun {
   std::optional<Deadline> cut_step1() const {
     double f = options_.cut_step1_fraction;
     if (!(f > 0) || f >= options_.step1_fraction) return std::nullopt;
-    return boundary(f);
+    return boundary(step1_end_fraction(f));
   }
 
   // Step 1's end: step1_fraction of B, or cut_step1_fraction on a task of more than
@@ -559,7 +559,16 @@ class MethodRun {
         task_.num_objects() > options_.large_task_objects) {
       return *cut;
     }
-    return boundary(options_.step1_fraction);
+    return boundary(step1_end_fraction(options_.step1_fraction));
+  }
+
+  // Step 1's end as a fraction of B: `fraction`, or, with the full task beside from step 1 and
+  // MethodOptions::step1_on_pipeline_share, the point where the pipeline has had `fraction` x B
+  // of the core at its share 1 / (1 + full_task_weight_step1); never past step 2's boundary.
+  double step1_end_fraction(double fraction) const {
+    if (!beside_ || !options_.step1_on_pipeline_share) return fraction;
+    const double stretched = fraction * (1.0 + std::max(options_.full_task_weight_step1, 0.0));
+    return std::max(fraction, std::min(stretched, options_.step2_fraction));
   }
 
   // PLOI: goal objects plus scores above a falling threshold, until `deadline`, or until

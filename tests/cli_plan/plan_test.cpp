@@ -293,6 +293,18 @@ TEST_F(PlanCommand, GoalDeadEndsAreDroppedWhereAsked) {
             2);
 }
 
+TEST_F(PlanCommand, Step1ClockIsWallOrShare) {
+  const std::string domain = write("d.pddl", kCorridorDomain);
+  const std::string problem = write("p.pddl", corridor_problem("c0", "c3"));
+  for (const char* clock : {"wall", "share"}) {
+    EXPECT_EQ(run_flax("plan " + domain + " " + problem + " --threads 1 --quiet --step1-clock " +
+                       clock).exit_code,
+              0)
+        << clock;
+  }
+  EXPECT_EQ(run_flax("plan " + domain + " " + problem + " --step1-clock sundial").exit_code, 2);
+}
+
 TEST_F(PlanCommand, ExitCodes) {
   const std::string domain = write("d.pddl", kCorridorDomain);
   // The goal lies behind the start: grounding proves it unreachable.

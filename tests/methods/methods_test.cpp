@@ -808,6 +808,56 @@ TEST(Methods, LargeTaskGetsAShorterStep1) {
   EXPECT_GE(paper, 12.0 / 6);
 }
 
+// With the full task beside the pipeline from step 1, step 1's slice can be counted on the
+// pipeline's share of the core (MethodOptions::step1_on_pipeline_share): it ends at
+// step1_fraction x (1 + full_task_weight_step1) of B. 10x10 expert task 0 with the shipped model,
+// as above (PLOI's last attempt is undecided for as long as it is given); the pipeline's turns are
+// made longer than the call, so the full side never takes the core and only the boundary moves.
+TEST(Methods, Step1OnThePipelinesShareEndsWhenThePipelineHasHadItsSlice) {
+  const MethodOptions defaults;
+  EXPECT_FALSE(defaults.step1_on_pipeline_share);
+  LiftedTask task = expert_task_0();
+  const ImportanceModel model = ImportanceModel::load(
+      std::string(FLAX_SOURCE_DIR) + "/data/models/mazenamo.json", "mazenamo");
+  auto relax_start = [&](Method method, bool share, double weight_step1) {
+    MethodOptions options = options_for(method);
+    options.model = &model;
+    options.time_limit = 6.0;
+    options.probe_nodes = 0;
+    options.full_task_alongside = true;
+    options.full_task_from_step1 = true;
+    options.alongside_quantum = int64_t{1} << 50;  // the pipeline keeps the core
+    options.full_task_weight_step1 = weight_step1;
+    options.step1_on_pipeline_share = share;
+    std::stop_source stop;
+    options.stop = stop.get_token();
+    options.on_step = [&stop](const StepReport& step) {
+      if (step.step == StepKind::kRelax) stop.request_stop();
+    };
+    const MethodResult result = run_method(task, options);
+    for (const StepReport& step : result.steps) {
+      if (step.step == StepKind::kRelax) return step.started_at;
+      EXPECT_EQ(step.step, StepKind::kPloi);
+    }
+    ADD_FAILURE() << "no relax step";
+    return -1.0;
+  };
+  // Deadline polls are every few hundred expansions: 0.8 s of slack for a loaded machine.
+  const double wall = relax_start(Method::kFlax, false, 1.0);
+  EXPECT_GE(wall, 6.0 / 6);
+  EXPECT_LT(wall, 6.0 / 6 + 0.8);
+  const double equal = relax_start(Method::kFlax, true, 1.0);  // half the core: B/3
+  EXPECT_GE(equal, 6.0 / 3);
+  EXPECT_LT(equal, 6.0 / 3 + 0.8);
+  const double weighted = relax_start(Method::kPloiRelax, true, 0.5);  // two thirds: B/4
+  EXPECT_GE(weighted, 6.0 / 4);
+  EXPECT_LT(weighted, 6.0 / 4 + 0.8);
+  // Never past step 2's boundary (B/2): a weight of 4 would put it at 5B/6.
+  const double capped = relax_start(Method::kFlax, true, 4.0);
+  EXPECT_GE(capped, 6.0 / 2);
+  EXPECT_LT(capped, 6.0 / 2 + 0.8);
+}
+
 TEST(Methods, PrunedLastStepLeavesTheFullTaskAReserve) {
   // 10x10 expert task 0 with the shipped model: step 1's last PLOI attempt and step 3's pruned
   // set (about 60 objects) are undecided for as long as they are given (docs/methods.md, "The
