@@ -92,6 +92,7 @@ struct StepRecord {
   std::optional<int64_t> operators;      // of the ground task searched
   std::optional<int64_t> expansions;
   std::optional<int64_t> work;           // SearchStats::work of the step's searches
+  std::optional<int64_t> goal_dead_ends; // SearchStats::goal_dead_ends, when above 0
   std::optional<std::vector<AddedObject>> added;
   // Set (true) only when it happened: the exhaustive check decided the attempt (solved or proved
   // unsolvable; docs/methods.md), and its ground task was derived from the full task's one
@@ -116,6 +117,7 @@ struct SearchRecord {
   std::optional<int64_t> initial_h;  // A*'s h of the initial state (of the last task searched)
   double heuristic_seconds = 0;      // of `seconds`: inside heuristic evaluations (A*)
   int64_t work = 0;  // SearchStats::work; 0 in records written before it existed
+  int64_t goal_dead_ends = 0;  // SearchStats::goal_dead_ends (written only when above 0)
 };
 
 // One member of a portfolio (`flax plan --threads N`, flax/portfolio.hpp).

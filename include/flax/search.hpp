@@ -64,6 +64,10 @@ struct SearchStats {
   // A*: the name of the heuristic it searched with ("lmcut", "pdb", ...; astar-auto's choice);
   // empty for the other engines.
   std::string heuristic;
+  // bfws with goal dead ends pruned (SearchOptions::prune_goal_dead_ends): the new successors it
+  // dropped because their operator put a goal variable on a value its domain transition graph
+  // cannot lead back to the goal from (docs/search.md, "Goal dead ends"); 0 otherwise.
+  int64_t goal_dead_ends = 0;
 };
 
 // The counters of the running search, readable from another thread: `flax plan`'s budget

@@ -196,6 +196,7 @@ py::dict search_dict(const SearchStats& s) {
   d["generated"] = s.generated;
   d["registered_states"] = s.registered_states;
   d["work"] = s.work;
+  d["goal_dead_ends"] = s.goal_dead_ends;
   d["seconds"] = s.seconds;
   d["peak_memory_kb"] = s.peak_memory_kb;
   d["state_bytes"] = s.state_bytes;

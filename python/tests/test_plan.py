@@ -95,7 +95,8 @@ class PlanExample(unittest.TestCase):
             self.assertGreaterEqual(step.started_at, 0)
             for key in ("atoms", "operators", "variables", "state_bytes", "seconds"):
                 self.assertIn(key, step.grounding)
-            for key in ("expansions", "evaluations", "generated", "work", "seconds"):
+            for key in ("expansions", "evaluations", "generated", "work", "goal_dead_ends",
+                        "seconds"):
                 self.assertIn(key, step.search)
         self.assertGreater(last.grounding["operators"], 0)
         # The search work counted grows with the expansions (docs/stats-json.md).

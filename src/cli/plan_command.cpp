@@ -212,6 +212,7 @@ void add_steps(PlanOutcome& outcome, std::vector<StepReport> steps, SearchStatus
     outcome.search.generated += step.search.generated;
     outcome.search.registered_states += step.search.registered_states;
     outcome.search.work += step.search.work;
+    outcome.search.goal_dead_ends += step.search.goal_dead_ends;
     outcome.search.seconds += step.search.seconds;
     outcome.search.heuristic_seconds += step.search.heuristic_seconds;
     outcome.search.initial_h = step.search.initial_h;  // of the last task searched
@@ -384,7 +385,8 @@ nlohmann::json stats_json(const PlanOptions& options, const PlanOutcome& outcome
                                                       ? std::optional<int64_t>(s.initial_h)
                                                       : std::nullopt,
                                      .heuristic_seconds = s.heuristic_seconds,
-                                     .work = s.work};
+                                     .work = s.work,
+                                     .goal_dead_ends = s.goal_dead_ends};
   record.detail = outcome.detail;
   record.commit = build_commit();
   record.portfolio = outcome.portfolio;
@@ -411,6 +413,7 @@ void print_statistics(const PlanOutcome& outcome, double total_seconds) {
   text += fmt::format(
       "expansions: {}\nevaluations: {}\ngenerated: {}\nsearch time: {:.3f} s\n", s.expansions,
       s.evaluations, s.generated, s.seconds);
+  if (s.goal_dead_ends > 0) text += fmt::format("goal dead ends dropped: {}\n", s.goal_dead_ends);
   if (!s.heuristic.empty()) text += fmt::format("heuristic: {}\n", s.heuristic);
   if (s.initial_h >= 0) text += fmt::format("initial h: {}\n", s.initial_h);
   if (s.heuristic_seconds > 0)

@@ -851,6 +851,7 @@ StepRecord to_record(const StepReport& step) {
   record.operators = step.grounding.operators;
   record.expansions = step.search.expansions;
   record.work = step.search.work;
+  if (step.search.goal_dead_ends > 0) record.goal_dead_ends = step.search.goal_dead_ends;
   record.added = step.added;
   if (step.decided_by_check) record.decided_by_check = true;
   if (step.derived_grounding) record.derived_grounding = true;

@@ -244,6 +244,7 @@ void to_json(json& j, const StepRecord& step) {
   if (step.operators) j["operators"] = *step.operators;
   if (step.expansions) j["expansions"] = *step.expansions;
   if (step.work) j["work"] = *step.work;
+  if (step.goal_dead_ends) j["goal_dead_ends"] = *step.goal_dead_ends;
   if (step.added) j["added"] = *step.added;
   if (step.decided_by_check) j["decided_by_check"] = *step.decided_by_check;
   if (step.derived_grounding) j["derived_grounding"] = *step.derived_grounding;
@@ -263,6 +264,7 @@ StepRecord step_record_from_json(const json& j, const std::string& where) {
   step.operators = in.integer("operators");
   step.expansions = in.integer("expansions");
   step.work = in.integer("work");
+  step.goal_dead_ends = in.integer("goal_dead_ends");
   step.decided_by_check = in.boolean("decided_by_check");
   step.derived_grounding = in.boolean("derived_grounding");
   if (const json* added = in.find("added")) {
@@ -320,6 +322,7 @@ void to_json(json& j, const RunRecord& record) {
                          {"seconds", s.seconds}};
     if (s.initial_h) j["search_stats"]["initial_h"] = *s.initial_h;
     if (s.heuristic_seconds > 0) j["search_stats"]["heuristic_seconds"] = s.heuristic_seconds;
+    if (s.goal_dead_ends > 0) j["search_stats"]["goal_dead_ends"] = s.goal_dead_ends;
   }
   if (!record.detail.empty()) j["detail"] = record.detail;
   if (!record.commit.empty()) j["commit"] = record.commit;
@@ -386,6 +389,7 @@ RunRecord run_record_from_json(const json& j, const std::string& where) {
     out.seconds = s.number("seconds").value_or(0);
     out.initial_h = s.integer("initial_h");
     out.heuristic_seconds = s.number("heuristic_seconds").value_or(0);
+    out.goal_dead_ends = s.integer("goal_dead_ends").value_or(0);
   }
   record.detail = in.string("detail").value_or("");
   record.commit = in.string("commit").value_or("");

@@ -91,6 +91,7 @@ void add_search_stats(const SearchStats& round, SearchStats& total) {
   total.generated += round.generated;
   total.registered_states += round.registered_states;
   total.work += round.work;
+  total.goal_dead_ends += round.goal_dead_ends;
   total.seconds += round.seconds;
   total.peak_memory_kb = std::max(total.peak_memory_kb, round.peak_memory_kb);
   total.state_bytes = round.state_bytes;

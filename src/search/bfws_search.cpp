@@ -232,6 +232,7 @@ SearchResult Bfws::run() {
       if (!fresh) continue;
       if (config_.goal_dtg_pruning && dtg_dead_end(task_.operators[op])) {
         space_.status[succ] = NodeStatus::kDeadEnd;
+        ++result_.stats.goal_dead_ends;
         continue;
       }
       space_.g[succ] = space_.g[id] + task_.operators[op].cost;

@@ -282,7 +282,13 @@ TEST_F(PlanCommand, GoalDeadEndsAreDroppedWhereAsked) {
                                      " --method pure --threads 1 --quiet" + flag +
                                      " --stats-json " + stats);
     EXPECT_EQ(r.exit_code, 11) << mode;
-    return nlohmann::json::parse(std::ifstream(stats))["search_stats"]["expansions"].get<int64_t>();
+    const nlohmann::json search = nlohmann::json::parse(std::ifstream(stats))["search_stats"];
+    // The dropped successors are reported exactly when the pruning ran.
+    EXPECT_EQ(search.contains("goal_dead_ends"), mode == "all") << search.dump();
+    if (mode == "all") {
+      EXPECT_GT(search["goal_dead_ends"].get<int64_t>(), 0);
+    }
+    return search["expansions"].get<int64_t>();
   };
   const int64_t all = expansions("all");
   const int64_t off = expansions("off");

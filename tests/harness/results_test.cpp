@@ -234,13 +234,24 @@ TEST(RunRecord, JsonRoundTrip) {
   step.operators = 300;
   step.expansions = 42;
   step.work = 4200;
+  step.goal_dead_ends = 17;
   step.added = std::vector<AddedObject>{{"robot", "goal"}, {"box3", "score 0.930"}};
   record.steps = {step};
   record.grounding = GroundingRecord{1, 2, 3, 4, 5, 6, 0.5};
-  record.search_stats = SearchRecord{7, 8, 9, 10, 0.25, 11, 0.125, 12};
+  record.search_stats = SearchRecord{7, 8, 9, 10, 0.25, 11, 0.125, 12, 13};
   EXPECT_EQ(nlohmann::json(record)["search_stats"]["initial_h"], 11);
   EXPECT_EQ(nlohmann::json(record)["search_stats"]["work"], 12);
+  EXPECT_EQ(nlohmann::json(record)["search_stats"]["goal_dead_ends"], 13);
   EXPECT_EQ(nlohmann::json(record)["steps"][0]["work"], 4200);
+  EXPECT_EQ(nlohmann::json(record)["steps"][0]["goal_dead_ends"], 17);
+  {
+    // Left out when none were dropped (every search without the pruning).
+    RunRecord plain = record;
+    plain.search_stats->goal_dead_ends = 0;
+    plain.steps[0].goal_dead_ends.reset();
+    EXPECT_FALSE(nlohmann::json(plain)["search_stats"].contains("goal_dead_ends"));
+    EXPECT_FALSE(nlohmann::json(plain)["steps"][0].contains("goal_dead_ends"));
+  }
   record.detail = "why";
   record.commit = "abc123";
   const nlohmann::json json = record;

@@ -356,6 +356,9 @@ TEST(Bfws, PrunesGoalValuesTheirDomainTransitionGraphCannotLeadBackFrom) {
   EXPECT_TRUE(plan_is_valid(task, pruned.plan, nullptr));
   EXPECT_TRUE(plan_is_valid(task, full.plan, nullptr));
   EXPECT_LT(pruned.stats.expansions, full.stats.expansions);
+  // The dropped successors are counted, and only with the pruning.
+  EXPECT_GT(pruned.stats.goal_dead_ends, 0);
+  EXPECT_EQ(full.stats.goal_dead_ends, 0);
 
   // The proof: every state of tokens 0 and 1 (2 x 2 latch x 2^8 switch states at most) with the
   // pruning, token 2's as well without it; both are proofs (kUnsolvable, not kExhausted).
@@ -366,6 +369,10 @@ TEST(Bfws, PrunesGoalValuesTheirDomainTransitionGraphCannotLeadBackFrom) {
   EXPECT_EQ(full_proof.status, SearchStatus::kUnsolvable);
   EXPECT_LE(pruned_proof.stats.expansions, 2 * 2 * 256);
   EXPECT_GT(full_proof.stats.expansions, 2 * 2 * 256);
+  // Each live state's move into the dead value is dropped once (a state is generated fresh once).
+  EXPECT_GT(pruned_proof.stats.goal_dead_ends, 0);
+  EXPECT_LE(pruned_proof.stats.goal_dead_ends, pruned_proof.stats.generated);
+  EXPECT_EQ(full_proof.stats.goal_dead_ends, 0);
 
   // run_search passes SearchOptions::prune_goal_dead_ends on; off by default.
   SearchOptions options;
