@@ -761,6 +761,23 @@ TEST(Methods, PaperFaithfulStepBoundaries) {
   EXPECT_LT(result.seconds, 1.2 + 1.0);
 }
 
+// When the relax step of `options`' method starts on `task` (seconds since the call began): the
+// call is stopped there, and every step before it must be one of PLOI's attempts.
+double relax_step_start(const LiftedTask& task, MethodOptions options) {
+  std::stop_source stop;
+  options.stop = stop.get_token();
+  options.on_step = [&stop](const StepReport& step) {
+    if (step.step == StepKind::kRelax) stop.request_stop();
+  };
+  const MethodResult result = run_method(task, options);
+  for (const StepReport& step : result.steps) {
+    if (step.step == StepKind::kRelax) return step.started_at;
+    EXPECT_EQ(step.step, StepKind::kPloi);
+  }
+  ADD_FAILURE() << "no relax step";
+  return -1.0;
+}
+
 // Issue 19: flax's step 1 ends at cut_step1_fraction x B (1/12) on a task of more than
 // large_task_objects objects instead of B/6. 10x10 expert task 0 with the shipped model: PLOI's
 // last attempt is undecided for as long as it is given, so step 1 runs to its end. With the
@@ -783,19 +800,7 @@ TEST(Methods, LargeTaskGetsAShorterStep1) {
     options.time_limit = 12.0;
     options.probe_nodes = 0;
     options.large_task_objects = large_task_objects;
-    // The relax step's start is all this test needs: stop the call there.
-    std::stop_source stop;
-    options.stop = stop.get_token();
-    options.on_step = [&stop](const StepReport& step) {
-      if (step.step == StepKind::kRelax) stop.request_stop();
-    };
-    const MethodResult result = run_method(task, options);
-    for (const StepReport& step : result.steps) {
-      if (step.step == StepKind::kRelax) return step.started_at;
-      EXPECT_EQ(step.step, StepKind::kPloi);
-    }
-    ADD_FAILURE() << "no relax step";
-    return -1.0;
+    return relax_step_start(task, options);
   };
   // Deadline polls are every few hundred expansions: 0.8 s of slack for a loaded machine.
   const double normal = relax_start(Method::kFlax, 1000);
@@ -829,18 +834,7 @@ TEST(Methods, Step1OnThePipelinesShareEndsWhenThePipelineHasHadItsSlice) {
     options.alongside_quantum = int64_t{1} << 50;  // the pipeline keeps the core
     options.full_task_weight_step1 = weight_step1;
     options.step1_on_pipeline_share = share;
-    std::stop_source stop;
-    options.stop = stop.get_token();
-    options.on_step = [&stop](const StepReport& step) {
-      if (step.step == StepKind::kRelax) stop.request_stop();
-    };
-    const MethodResult result = run_method(task, options);
-    for (const StepReport& step : result.steps) {
-      if (step.step == StepKind::kRelax) return step.started_at;
-      EXPECT_EQ(step.step, StepKind::kPloi);
-    }
-    ADD_FAILURE() << "no relax step";
-    return -1.0;
+    return relax_step_start(task, options);
   };
   // Deadline polls are every few hundred expansions: 0.8 s of slack for a loaded machine.
   const double wall = relax_start(Method::kFlax, false, 1.0);
